@@ -1,0 +1,6 @@
+# Executables: the headless tool nadir-cli (the console nadir comes with the ui).
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(cli_sources)
+  add_executable(nadir-cli ${cli_sources})
+  target_link_libraries(nadir-cli PRIVATE nadir_analysis nadir_sim nadir_tracking CLI11::CLI11)
+endif()

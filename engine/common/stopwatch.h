@@ -1,0 +1,21 @@
+// Stopwatch: wall-clock milliseconds for the timings the engine reports.
+#pragma once
+
+#include <chrono>
+
+namespace nadir {
+
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double elapsed_ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+        .count();
+  }
+  void restart() { start_ = std::chrono::steady_clock::now(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace nadir

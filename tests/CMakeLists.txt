@@ -1,0 +1,37 @@
+# Tests: one GoogleTest executable per folder (tests/<name>/*.cpp), registered
+# with CTest; benchmarks in tests/bench and fuzz targets in tests/fuzz.
+find_package(GTest REQUIRED)
+
+# Shared helpers for tests and benchmarks: synthetic clouds built in code.
+nadir_module(nadir_test_support tests/support nadir_cloud)
+
+# nadir_test(NAME LIBS...) builds tests/NAME/*.cpp into test_NAME.
+function(nadir_test name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARGN} nadir_test_support GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    NADIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NADIR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  # Tests land beside the binaries they check, but must not be mistaken for
+  # them: they go to build/tests.
+  set_target_properties(test_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${name})
+endfunction()
+include(GoogleTest)
+
+nadir_test(cloud nadir_cloud)
+nadir_test(terrain nadir_terrain)
+nadir_test(cables nadir_cables)
+nadir_test(analysis nadir_analysis)
+nadir_test(stereo nadir_stereo)
+nadir_test(sim nadir_sim)
+nadir_test(tracking nadir_tracking)
+nadir_test(cli nadir_analysis)
+
+add_subdirectory(bench)
+if(NADIR_FUZZ)
+  add_subdirectory(fuzz)
+endif()
