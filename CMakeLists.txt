@@ -57,6 +57,8 @@ function(nadir_module name dir)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(mission)
+add_subdirectory(db)
 add_subdirectory(app)
 if(NADIR_BUILD_TESTS)
   enable_testing()

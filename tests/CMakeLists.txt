@@ -30,6 +30,8 @@ nadir_test(stereo nadir_stereo)
 nadir_test(sim nadir_sim)
 nadir_test(tracking nadir_tracking)
 nadir_test(cli nadir_analysis)
+nadir_test(mission nadir_mission)
+nadir_test(db nadir_db)
 
 add_subdirectory(bench)
 if(NADIR_FUZZ)

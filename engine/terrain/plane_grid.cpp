@@ -1,0 +1,346 @@
+// Plane grid fitting: one accumulation pass over the points, a centred 3x3
+// least-squares solve per cell, neighbour angles, areas and the camera model.
+#include "engine/terrain/plane_grid.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include "engine/terrain/cell_geometry.h"
+
+namespace nadir {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Sums of one cell's points, shifted by the cell's first point so the moments
+// stay well-conditioned however far the cloud is from the camera origin.
+struct CellSums {
+  std::int64_t n = 0;
+  double x0 = 0, y0 = 0, z0 = 0;  // the shift
+  double sx = 0, sy = 0, sz = 0;
+  double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, szz = 0;
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+
+// Least-squares line u = k * (t - t_ref) + m over (t, u) pairs, for the
+// pinhole fit; t is shifted by t_ref (the image centre) before summing.
+struct LineSums {
+  double n = 0, st = 0, su = 0, stt = 0, stu = 0, suu = 0;
+  void add(double t, double u) {
+    n += 1;
+    st += t;
+    su += u;
+    stt += t * t;
+    stu += t * u;
+    suu += u * u;
+  }
+  // Fits the line; returns false when t does not vary. Residual RMS in `rms`.
+  bool fit(double& k, double& m, double& rms) const {
+    if (n < 2) return false;
+    const double mt = st / n, mu = su / n;
+    const double ctt = stt - n * mt * mt, ctu = stu - n * mt * mu, cuu = suu - n * mu * mu;
+    if (!(ctt > 0)) return false;
+    k = ctu / ctt;
+    m = mu - k * mt;
+    rms = std::sqrt(std::max(0.0, cuu - k * ctu) / n);
+    return std::isfinite(k) && std::isfinite(m);
+  }
+};
+
+// Pixel index -> grid index, for half-open ranges start(k) = k * size / parts.
+std::vector<int> bin_lookup(int size, int parts) {
+  std::vector<int> bin(std::size_t(std::max(size, 0)), 0);
+  for (int k = 0; k < parts; ++k) {
+    const int begin = int(std::int64_t(k) * size / parts);
+    const int end = int(std::int64_t(k + 1) * size / parts);
+    for (int i = begin; i < end; ++i) bin[std::size_t(i)] = k;
+  }
+  return bin;
+}
+
+// Angle between two unit vectors; atan2 keeps small angles accurate.
+double angle_between_deg(const std::array<double, 3>& p, const std::array<double, 3>& q) {
+  const double cx = p[1] * q[2] - p[2] * q[1];
+  const double cy = p[2] * q[0] - p[0] * q[2];
+  const double cz = p[0] * q[1] - p[1] * q[0];
+  const double dot = p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * kRadToDeg;
+}
+
+// Solves the cell's plane from its sums; leaves it invalid when degenerate.
+void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
+  cell.points = int(s.n);
+  if (s.n < std::max(min_points, 3)) return;
+  const double n = double(s.n);
+  const double mx = s.sx / n, my = s.sy / n, mz = s.sz / n;
+  // Centred second moments.
+  const double cxx = s.sxx - n * mx * mx, cxy = s.sxy - n * mx * my, cyy = s.syy - n * my * my;
+  const double cxz = s.sxz - n * mx * mz, cyz = s.syz - n * my * mz, czz = s.szz - n * mz * mz;
+
+  // Points on a line (or one spot) do not define a plane: the x/y scatter
+  // must have two clearly non-zero principal axes.
+  Eigen::Matrix2d cov;
+  cov << cxx, cxy, cxy, cyy;
+  const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+  if (!(eig[1] > 0) || !(eig[0] > 1e-8 * eig[1])) return;
+
+  // Normal equations in centred coordinates (x - mean_x, y - mean_y, 1): the
+  // constant column decouples, so the intercept is the mean height.
+  Eigen::Matrix3d m;
+  m << cxx, cxy, 0, cxy, cyy, 0, 0, 0, n;
+  const Eigen::Vector3d rhs(cxz, cyz, 0);
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(m);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return;
+  const Eigen::Vector3d sol = ldlt.solve(rhs);
+  const double a = sol[0], b = sol[1];
+  if (!std::isfinite(a) || !std::isfinite(b)) return;
+
+  cell.centroid_x_m = s.x0 + mx;
+  cell.centroid_y_m = s.y0 + my;
+  cell.centroid_z_m = s.z0 + mz;
+  cell.a = a;
+  cell.b = b;
+  cell.c = cell.centroid_z_m - a * cell.centroid_x_m - b * cell.centroid_y_m;
+  const double len = std::sqrt(a * a + b * b + 1.0);
+  cell.normal = {-a / len, -b / len, 1.0 / len};
+  cell.slope_deg = std::atan(std::hypot(a, b)) * kRadToDeg;
+  cell.rms_residual_m = std::sqrt(std::max(0.0, czz - a * cxz - b * cyz) / n);
+  cell.x_min_m = s.x_min;
+  cell.x_max_m = s.x_max;
+  cell.y_min_m = s.y_min;
+  cell.y_max_m = s.y_max;
+  cell.points_bbox_area_m2 = (s.x_max - s.x_min) * (s.y_max - s.y_min);
+  cell.valid = true;
+}
+
+// Recovers u = x/z = (col - cx)/fx and v = y/z = (row - cy)/fy from the
+// points; accepted when the residual is below a quarter of a pixel.
+void fit_camera(const LineSums& cols, const LineSums& rows, double col_ref, double row_ref,
+                PlaneGrid& grid) {
+  double ku = 0, mu = 0, ru = 0, kv = 0, mv = 0, rv = 0;
+  if (!cols.fit(ku, mu, ru) || !rows.fit(kv, mv, rv)) return;
+  if (!(ku > 0) || !(kv > 0)) return;
+  if (ru > 0.25 * ku || rv > 0.25 * kv) return;  // residual in pixels > 0.25
+  grid.fx_px = 1.0 / ku;
+  grid.fy_px = 1.0 / kv;
+  grid.cx_px = col_ref - mu / ku;
+  grid.cy_px = row_ref - mv / kv;
+  grid.has_camera = true;
+}
+
+// Ground area of a valid cell: its pixel-corner rays on its plane (shoelace).
+double cell_area_m2(const PlaneGrid& grid, const CellPlane& cell) {
+  if (!grid.has_camera) return cell.points_bbox_area_m2;
+  const double r0 = cell.row0 - 0.5, r1 = cell.row1 - 0.5;
+  const double c0 = cell.col0 - 0.5, c1 = cell.col1 - 0.5;
+  const std::array<std::array<double, 2>, 4> px{{{r0, c0}, {r0, c1}, {r1, c1}, {r1, c0}}};
+  std::array<std::array<double, 3>, 4> g;
+  for (int k = 0; k < 4; ++k)
+    g[std::size_t(k)] = terrain_detail::pixel_on_plane(grid, cell, px[std::size_t(k)][0],
+                                                       px[std::size_t(k)][1]);
+  double twice = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto& p = g[k];
+    const auto& q = g[(k + 1) % 4];
+    twice += p[0] * q[1] - q[0] * p[1];
+  }
+  const double area = 0.5 * std::abs(twice);
+  return std::isfinite(area) ? area : cell.points_bbox_area_m2;
+}
+
+// Nearest valid cell to grid position (r, c) in cell units; -1 when none.
+int nearest_valid_cell(const PlaneGrid& grid, int r, int c) {
+  const int idx = r * grid.cols + c;
+  if (grid.cells[std::size_t(idx)].valid) return idx;
+  int best = -1;
+  long best_d2 = std::numeric_limits<long>::max();
+  for (const CellPlane& cell : grid.cells) {
+    if (!cell.valid) continue;
+    const long dr = cell.row - r, dc = cell.col - c;
+    const long d2 = dr * dr + dc * dc;
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = cell.row * grid.cols + cell.col;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+namespace terrain_detail {
+
+std::array<double, 3> pixel_on_plane(const PlaneGrid& grid, const CellPlane& cell, double row_px,
+                                     double col_px) {
+  if (!grid.has_camera) return {cell.centroid_x_m, cell.centroid_y_m, cell.centroid_z_m};
+  const double u = (col_px - grid.cx_px) / grid.fx_px;
+  const double v = (row_px - grid.cy_px) / grid.fy_px;
+  // (z u, z v, z) on z = a x + b y + c  =>  z = c / (1 - a u - b v).
+  const double denom = 1.0 - cell.a * u - cell.b * v;
+  double z = denom > 1e-9 ? cell.c / denom : -1.0;
+  // A ray that misses the plane or meets it far beyond the cell's own depth
+  // range (plane almost parallel to the ray) falls back to the mean depth.
+  if (!(z > 0) || !std::isfinite(z) || z > 10.0 * cell.centroid_z_m) z = cell.centroid_z_m;
+  return {z * u, z * v, z};
+}
+
+}  // namespace terrain_detail
+
+const CellPlane& PlaneGrid::at(int r, int c) const {
+  static const CellPlane kOutside{};
+  if (r < 0 || c < 0 || r >= rows || c >= cols) return kOutside;
+  const std::size_t idx = std::size_t(r) * std::size_t(cols) + std::size_t(c);
+  return idx < cells.size() ? cells[idx] : kOutside;
+}
+
+int PlaneGrid::cell_index_of_pixel(double row_px, double col_px) const {
+  if (rows <= 0 || cols <= 0 || cells.size() != std::size_t(rows) * std::size_t(cols)) return -1;
+  if (!std::isfinite(row_px) || !std::isfinite(col_px)) return -1;
+  // Walk from the proportional guess to the cell whose half-open pixel range
+  // holds the (rounded, clamped) pixel.
+  const auto locate = [](double px, int size, int parts) {
+    if (size <= 0) return 0;
+    const double clamped = std::clamp(std::floor(px + 0.5), 0.0, double(size - 1));
+    const std::int64_t i = std::int64_t(clamped);
+    int k = int(std::clamp<std::int64_t>(i * parts / size, 0, parts - 1));
+    while (k > 0 && std::int64_t(k) * size / parts > i) --k;
+    while (k + 1 < parts && std::int64_t(k + 1) * size / parts <= i) ++k;
+    return k;
+  };
+  return locate(row_px, height_px, rows) * cols + locate(col_px, width_px, cols);
+}
+
+PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
+  PlaneGrid grid;
+  grid.rows = std::max(1, params.grid_rows);
+  grid.cols = std::max(1, params.grid_cols);
+  grid.width_px = std::max(0, cloud.width);
+  grid.height_px = std::max(0, cloud.height);
+  const std::size_t ncells = std::size_t(grid.rows) * std::size_t(grid.cols);
+  grid.cells.resize(ncells);
+  for (int r = 0; r < grid.rows; ++r)
+    for (int c = 0; c < grid.cols; ++c) {
+      CellPlane& cell = grid.cells[std::size_t(r) * std::size_t(grid.cols) + std::size_t(c)];
+      cell.row = r;
+      cell.col = c;
+      cell.row0 = int(std::int64_t(r) * grid.height_px / grid.rows);
+      cell.row1 = int(std::int64_t(r + 1) * grid.height_px / grid.rows);
+      cell.col0 = int(std::int64_t(c) * grid.width_px / grid.cols);
+      cell.col1 = int(std::int64_t(c + 1) * grid.width_px / grid.cols);
+      cell.kurtosis = std::numeric_limits<double>::quiet_NaN();
+    }
+
+  // The single pass: route each point to its cell and accumulate.
+  const std::vector<int> row_bin = bin_lookup(grid.height_px, grid.rows);
+  const std::vector<int> col_bin = bin_lookup(grid.width_px, grid.cols);
+  std::vector<CellSums> sums(ncells);
+  LineSums cam_cols, cam_rows;
+  const double col_ref = 0.5 * grid.width_px, row_ref = 0.5 * grid.height_px;
+  for (const CloudPoint& p : cloud.points) {
+    if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
+    const double x = p.x_m, y = p.y_m, z = p.z_m;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
+    CellSums& s = sums[std::size_t(row_bin[p.row]) * std::size_t(grid.cols) +
+                       std::size_t(col_bin[p.col])];
+    if (s.n == 0) {
+      s.x0 = x;
+      s.y0 = y;
+      s.z0 = z;
+      s.x_min = s.x_max = x;
+      s.y_min = s.y_max = y;
+    }
+    const double dx = x - s.x0, dy = y - s.y0, dz = z - s.z0;
+    ++s.n;
+    s.sx += dx;
+    s.sy += dy;
+    s.sz += dz;
+    s.sxx += dx * dx;
+    s.sxy += dx * dy;
+    s.syy += dy * dy;
+    s.sxz += dx * dz;
+    s.syz += dy * dz;
+    s.szz += dz * dz;
+    s.x_min = std::min(s.x_min, x);
+    s.x_max = std::max(s.x_max, x);
+    s.y_min = std::min(s.y_min, y);
+    s.y_max = std::max(s.y_max, y);
+    if (z > 0) {
+      const double inv_z = 1.0 / z;
+      cam_cols.add(p.col - col_ref, x * inv_z);
+      cam_rows.add(p.row - row_ref, y * inv_z);
+    }
+  }
+  fit_camera(cam_cols, cam_rows, col_ref, row_ref, grid);
+
+  int valid = 0;
+  double valid_points = 0;
+  for (std::size_t i = 0; i < ncells; ++i) {
+    solve_cell(sums[i], params.min_points_per_cell, grid.cells[i]);
+    if (grid.cells[i].valid) {
+      ++valid;
+      valid_points += grid.cells[i].points;
+      grid.cells[i].area_m2 = cell_area_m2(grid, grid.cells[i]);
+    }
+  }
+  grid.mean_points_per_cell = valid > 0 ? valid_points / valid : 0.0;
+
+  // Neighbour angles over the valid 8-neighbours.
+  for (CellPlane& cell : grid.cells) {
+    if (!cell.valid) continue;
+    double total = 0;
+    int count = 0;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dr == 0 && dc == 0) continue;
+        const CellPlane& other = grid.at(cell.row + dr, cell.col + dc);
+        if (!other.valid) continue;
+        total += angle_between_deg(cell.normal, other.normal);
+        ++count;
+      }
+    cell.valid_neighbors = count;
+    cell.neighbor_angle_deg = count > 0 ? total / count : 0.0;
+  }
+
+  // Optional second pass: excess kurtosis of the residuals (their mean is
+  // zero for a least-squares plane with intercept, so raw moments suffice).
+  if (params.compute_kurtosis) {
+    std::vector<double> m2(ncells, 0.0), m4(ncells, 0.0);
+    for (const CloudPoint& p : cloud.points) {
+      if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
+      if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.z_m)) continue;
+      const std::size_t i =
+          std::size_t(row_bin[p.row]) * std::size_t(grid.cols) + std::size_t(col_bin[p.col]);
+      const CellPlane& cell = grid.cells[i];
+      if (!cell.valid) continue;
+      const double e = (p.z_m - cell.centroid_z_m) - cell.a * (p.x_m - cell.centroid_x_m) -
+                       cell.b * (p.y_m - cell.centroid_y_m);
+      const double e2 = e * e;
+      m2[i] += e2;
+      m4[i] += e2 * e2;
+    }
+    for (std::size_t i = 0; i < ncells; ++i) {
+      CellPlane& cell = grid.cells[i];
+      if (!cell.valid) continue;
+      const double n = cell.points;
+      const double var = m2[i] / n;
+      if (var > 0) cell.kurtosis = (m4[i] / n) / (var * var) - 3.0;
+    }
+  }
+  return grid;
+}
+
+std::optional<std::array<double, 2>> pixel_to_ground_m(const PlaneGrid& grid, double row_px,
+                                                        double col_px) {
+  const int idx = grid.cell_index_of_pixel(row_px, col_px);
+  if (idx < 0) return std::nullopt;
+  const int cell = nearest_valid_cell(grid, idx / grid.cols, idx % grid.cols);
+  if (cell < 0) return std::nullopt;
+  const auto g = terrain_detail::pixel_on_plane(grid, grid.cells[std::size_t(cell)], row_px, col_px);
+  return std::array<double, 2>{g[0], g[1]};
+}
+
+}  // namespace nadir

@@ -1,0 +1,2 @@
+# The mission state machine and the interfaces it drives.
+nadir_module(nadir_mission mission nadir_analysis nadir_sim nadir_tracking nlohmann_json::nlohmann_json)
