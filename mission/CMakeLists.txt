@@ -1,2 +1,4 @@
-# The mission state machine and the interfaces it drives.
-nadir_module(nadir_mission mission nadir_analysis nadir_sim nadir_tracking nlohmann_json::nlohmann_json)
+# The mission state machine and the interfaces it drives (mission/), and the
+# simulator's implementation of those interfaces (mission/sim/).
+nadir_module(nadir_mission mission nadir_analysis nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+nadir_module(nadir_mission_sim mission/sim nadir_mission nadir_sim nadir_tracking)

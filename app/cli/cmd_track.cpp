@@ -1,0 +1,198 @@
+// nadir-cli track: AprilTag detection on an image or a folder of frames, with
+// the robot's range and offset by the area method and the pose method.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+
+#include "app/cli/command_registry.h"
+#include "engine/common/file_bytes.h"
+#include "engine/common/stopwatch.h"
+#include "engine/tracking/camera_intrinsics.h"
+#include "engine/tracking/tag_area_range.h"
+#include "engine/tracking/tag_detector.h"
+#include "engine/tracking/tag_pose.h"
+
+namespace nadir::cli {
+namespace {
+
+using nlohmann::json;
+
+struct TrackOptions {
+  std::string input;
+  std::string family = TagDetectorParams{}.family;
+  int tag_id = -1;
+  double tag_size_m = 0.305;
+  double hfov_deg = 60.0;
+  std::string intrinsics_path;
+  std::optional<float> decimate;
+  int threads = 2;
+  std::string json_out;
+};
+
+bool is_image_file(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* e : {".jpg", ".jpeg", ".png", ".bmp", ".pgm", ".ppm", ".tif", ".tiff"})
+    if (ext == e) return true;
+  return false;
+}
+
+Expected<std::vector<std::string>> list_inputs(const std::string& input) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(input, ec)) return std::vector<std::string>{input};
+  if (!fs::is_directory(input, ec)) return Error{input + ": no such file or directory"};
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(input, ec))
+    if (entry.is_regular_file(ec) && is_image_file(entry.path())) files.push_back(entry.path().string());
+  if (ec) return Error{input + ": cannot list (" + ec.message() + ")"};
+  if (files.empty()) return Error{input + ": no images (.jpg, .png, .bmp, .pgm, .ppm, .tif)"};
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+json corners_json(const TagCorners& c) {
+  json out = json::array();
+  for (const cv::Point2d& p : c) out.push_back({p.x, p.y});
+  return out;
+}
+
+int run(const TrackOptions& opt) {
+  if (!(opt.tag_size_m > 0)) return fail_bad_input("--tag-size-m must be positive");
+  auto inputs = list_inputs(opt.input);
+  if (!inputs) return fail_bad_input(inputs.error().message);
+
+  TagDetectorParams params = TagDetectorParams::for_stills(opt.family);
+  params.tag_id = opt.tag_id;
+  params.threads = opt.threads;
+  if (opt.decimate) params.quad_decimate = *opt.decimate;
+  if (params.quad_decimate > 1.0f) params.refine_edges = true;
+  auto detector = TagDetector::create(params);
+  if (!detector) return fail_bad_input(detector.error().message);
+
+  std::optional<CameraIntrinsics> file_intrinsics;
+  if (!opt.intrinsics_path.empty()) {
+    auto k = load_camera_intrinsics(opt.intrinsics_path);
+    if (!k) return fail_bad_input(k.error().message);
+    file_intrinsics = *k;
+  } else {
+    std::fprintf(stderr,
+                 "nadir-cli: no --intrinsics: assuming a pinhole camera, principal point at the "
+                 "image centre, horizontal field of view %.1f deg\n",
+                 opt.hfov_deg);
+  }
+
+  json images = json::array();
+  for (const std::string& path : *inputs) {
+    Stopwatch total;
+    const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    if (image.empty()) return fail_bad_input(path + ": cannot read as an image");
+    CameraIntrinsics k;
+    if (file_intrinsics) {
+      k = *file_intrinsics;
+      if (k.width != image.cols || k.height != image.rows)
+        return fail_bad_input(path + ": image is " + std::to_string(image.cols) + "x" +
+                              std::to_string(image.rows) + " but " + opt.intrinsics_path +
+                              " is for " + std::to_string(k.width) + "x" + std::to_string(k.height));
+    } else {
+      auto assumed = CameraIntrinsics::from_hfov(image.cols, image.rows, opt.hfov_deg);
+      if (!assumed) return fail_bad_input("--hfov-deg: " + assumed.error().message);
+      k = *assumed;
+    }
+    Stopwatch detect_clock;
+    auto found = detector->detect(image);
+    const double detect_ms = detect_clock.elapsed_ms();
+    if (!found) return fail_bad_input(path + ": " + found.error().message);
+
+    json detections = json::array();
+    std::string summary;
+    for (const TagDetection& d : *found) {
+      json dj = {{"id", d.id},
+                 {"hamming", d.hamming},
+                 {"corners", corners_json(d.corners_px)},
+                 {"center_px", {d.center_px.x, d.center_px.y}},
+                 {"area_px", d.area_px},
+                 {"margin", d.decision_margin}};
+      auto area = estimate_range_from_area(d.area_px, d.center_px, image.cols, image.rows,
+                                           k.hfov_deg(), opt.tag_size_m);
+      dj["area_method"] = area ? json{{"range_m", area->range_m},
+                                      {"offset_m", {area->offset_x_m, area->offset_y_m}}}
+                               : json{{"error", area.error().message}};
+      auto pose = estimate_tag_pose(d.corners_px, k, opt.tag_size_m);
+      dj["pose_method"] = pose ? json{{"range_m", pose->range_m},
+                                      {"offset_m", {pose->offset_x_m, pose->offset_y_m}},
+                                      {"tilt_deg", pose->tilt_deg},
+                                      {"tilt_ambiguous", pose->tilt_ambiguous}}
+                               : json{{"error", pose.error().message}};
+      char line[160];
+      std::snprintf(line, sizeof line, " id %d range %.2f m (area method %.2f m)", d.id,
+                    pose ? pose->range_m : -1.0, area ? area->range_m : -1.0);
+      summary += line;
+      detections.push_back(std::move(dj));
+    }
+    const double total_ms = total.elapsed_ms();
+    std::fprintf(stderr, "%s: %zu tag%s%s%s [%.1f ms]\n", path.c_str(), found->size(),
+                 found->size() == 1 ? "" : "s", found->empty() ? "" : ":", summary.c_str(),
+                 detect_ms);
+    images.push_back({{"path", path},
+                      {"width", image.cols},
+                      {"height", image.rows},
+                      {"detections", std::move(detections)},
+                      {"timings_ms", {{"detect", detect_ms}, {"total", total_ms}}}});
+  }
+
+  if (opt.json_out.empty()) return kExitOk;
+  const CameraIntrinsics& any = file_intrinsics ? *file_intrinsics : CameraIntrinsics{};
+  json camera = file_intrinsics
+                    ? json{{"assumed", false},
+                           {"source", opt.intrinsics_path},
+                           {"fx", any.fx}, {"fy", any.fy}, {"cx", any.cx}, {"cy", any.cy},
+                           {"width", any.width}, {"height", any.height}}
+                    : json{{"assumed", true},
+                           {"model", "pinhole, principal point at the image centre, focal length "
+                                     "from the horizontal field of view"},
+                           {"hfov_deg", opt.hfov_deg}};
+  const json out = {{"family", opt.family},
+                    {"tag_id", opt.tag_id},
+                    {"tag_size_m", opt.tag_size_m},
+                    {"quad_decimate", params.quad_decimate},
+                    {"camera", camera},
+                    {"images", std::move(images)}};
+  const std::string text = out.dump(2) + "\n";
+  if (opt.json_out == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return kExitOk;
+  }
+  Status written = write_file_atomically(opt.json_out, text);
+  if (!written) return fail_bad_input(written.error().message);
+  return kExitOk;
+}
+
+const RegisterCommand kRegister{
+    "track", "Detect AprilTags in an image or a folder; range and offset of the robot's tag",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto opt = std::make_shared<TrackOptions>();
+      sub.add_option("input", opt->input, "An image, or a folder of images (sorted by name)")
+          ->required();
+      sub.add_option("--family", opt->family, "AprilTag family")->capture_default_str();
+      sub.add_option("--tag-id", opt->tag_id, "Only this tag id (-1: all)")->capture_default_str();
+      sub.add_option("--tag-size-m", opt->tag_size_m,
+                     "Edge between the detection corners, metres (outer black edge for tag36h11)")
+          ->capture_default_str();
+      auto* hfov = sub.add_option("--hfov-deg", opt->hfov_deg,
+                                  "Horizontal field of view of the assumed pinhole camera")
+                       ->capture_default_str();
+      sub.add_option("--intrinsics", opt->intrinsics_path,
+                     "OpenCV YAML with K/camera_matrix and the image size")
+          ->excludes(hfov);
+      sub.add_option("--decimate", opt->decimate, "quad_decimate (default 1 for stills)");
+      sub.add_option("--threads", opt->threads, "Detector threads")->capture_default_str();
+      sub.add_option("--json", opt->json_out, "Write the results as JSON to OUT, or '-' for stdout");
+      return [opt] { return run(*opt); };
+    }};
+
+}  // namespace
+}  // namespace nadir::cli

@@ -1,0 +1,91 @@
+// Serialises a SiteAnalysis; NaN (cells without a plane) becomes null.
+#include "engine/analysis/analysis_json.h"
+
+#include <cmath>
+
+namespace nadir {
+namespace {
+
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json cell_to_json(const SiteAnalysis& a, std::size_t index) {
+  const CellPlane& cell = a.grid.cells[index];
+  const Traversability& t = a.traversability;
+  const SafeMoves& safe = t.safe[index];
+  const int region = t.region_of_cell[index];
+  return {
+      {"row", cell.row},
+      {"col", cell.col},
+      {"points", cell.points},
+      {"valid", cell.valid},
+      {"slope_deg", cell.valid ? number_or_null(cell.slope_deg) : nullptr},
+      {"neighbor_angle_deg", cell.valid ? number_or_null(cell.neighbor_angle_deg) : nullptr},
+      {"acceptable", bool(t.acceptable[index])},
+      {"region", region >= 0 ? nlohmann::json(region) : nlohmann::json(nullptr)},
+      {"area_m2", cell.valid ? number_or_null(cell.area_m2) : nullptr},
+      {"safe", {{"right", safe.right}, {"down", safe.down}, {"left", safe.left}, {"up", safe.up}}},
+  };
+}
+
+nlohmann::json largest_region_to_json(const SiteAnalysis& a) {
+  const Traversability& t = a.traversability;
+  if (t.largest_region < 0) return nullptr;
+  const Region& region = t.regions[std::size_t(t.largest_region)];
+  return {{"id", region.id}, {"area_m2", region.area_m2}, {"cells", region.cells.size()}};
+}
+
+nlohmann::json site_to_json(const SiteRecommendation& site) {
+  if (!site.found) return {{"found", false}, {"reason", site.reason}};
+  return {{"found", true}, {"row", site.row}, {"col", site.col}, {"clearance_m", site.clearance_m}};
+}
+
+}  // namespace
+
+nlohmann::json cable_to_json(const Cable& cable) {
+  return {{"orientation_deg", cable.orientation_deg},
+          {"theta_deg", cable.theta_deg},
+          {"rho_px", cable.rho_px},
+          {"votes", cable.votes},
+          {"class", cable.cls == CableClass::Primary ? "primary" : "secondary"},
+          {"pixels", cable.pixels.size()}};
+}
+
+nlohmann::json site_analysis_to_json(const SiteAnalysis& a, const PointCloud& cloud,
+                                     const CloudSource& source, const AnalysisParams& params) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (std::size_t i = 0; i < a.grid.cells.size(); ++i) cells.push_back(cell_to_json(a, i));
+  nlohmann::json cables = nlohmann::json::array();
+  for (const Cable& cable : a.cables.cables) cables.push_back(cable_to_json(cable));
+  nlohmann::json dropoffs = nlohmann::json::array();
+  for (const DropOff& d : a.traversability.dropoffs)
+    dropoffs.push_back({{"cell_a", d.cell_a}, {"cell_b", d.cell_b}, {"step_m", d.step_m}});
+  return {
+      {"input",
+       {{"path", source.path},
+        {"format", source.format},
+        {"points", cloud.points.size()},
+        {"width", cloud.width},
+        {"height", cloud.height}}},
+      {"params", analysis_params_to_json(params)},
+      {"grid",
+       {{"rows", a.grid.rows},
+        {"cols", a.grid.cols},
+        {"density", a.grid.mean_points_per_cell},
+        {"slope_limit_deg", a.traversability.slope_limit_deg}}},
+      {"cells", std::move(cells)},
+      {"regions", a.traversability.regions.size()},
+      {"largest_region", largest_region_to_json(a)},
+      {"dropoffs", std::move(dropoffs)},
+      {"site", site_to_json(a.site)},
+      {"cables", std::move(cables)},
+      {"timings_ms",
+       {{"planes", a.timings.planes_ms},
+        {"traversability", a.timings.traversability_ms},
+        {"cables", a.timings.cables_ms},
+        {"total", a.timings.total_ms}}},
+  };
+}
+
+}  // namespace nadir

@@ -1,0 +1,47 @@
+// Cable detection on one point cloud: height image from z, Sobel edges, Hough
+// lines, and the thesis' vote rules for a primary and a secondary cable.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/cables/cable_params.h"
+#include "engine/cloud/point_cloud.h"
+
+namespace nadir {
+
+enum class CableClass { Primary, Secondary };  // drawn red and purple
+
+struct PixelRC {
+  std::uint16_t row, col;
+};
+
+struct Cable {
+  // Direction in the image from the +col axis toward the +row axis, [0, 180);
+  // 0 = parallel to image rows = the stereo baseline.
+  double orientation_deg = 0;
+  // The cable's centre line (midway between its two edges):
+  // rho_px = col * cos(theta) + row * sin(theta), theta_deg in [0, 360),
+  // rho_px >= 0, origin at pixel (row 0, col 0).
+  double theta_deg = 0;
+  double rho_px = 0;
+  int votes = 0;  // of its strongest edge line, in thesis units (see CableParams)
+  CableClass cls = CableClass::Primary;
+  std::vector<PixelRC> pixels;  // edge pixels of both its edges, for drawing
+};
+
+struct CableDetection {
+  std::vector<Cable> cables;  // primary first, then at most one secondary
+  int edge_pixels = 0;        // pixels above the Sobel threshold
+  int hole_pixels = 0;        // pixels without a valid point
+  int rejected_lines = 0;     // strong straight edges that are not cable-shaped
+  double best_votes = 0;      // votes the ratio rules are relative to
+  double elapsed_ms = 0;
+};
+
+// Never throws; an empty cloud or one made of holes gives no cable. Holes are
+// never edges: a pixel is an edge only if its whole 3x3 Sobel window has
+// points (see cable_detector.cpp for why).
+CableDetection detect_cables(const PointCloud& cloud, const CableParams& params);
+
+}  // namespace nadir

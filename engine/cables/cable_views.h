@@ -1,0 +1,41 @@
+// Cross-view cable check: cables of the first capture are expected again,
+// rotated by the measured yaw change, in the second; the rest are hidden.
+#pragma once
+
+#include <vector>
+
+#include "engine/cables/cable_detector.h"
+
+namespace nadir {
+
+struct CableMatchParams {
+  // Orientation change from view 1 to view 2 (pass the measured rotation).
+  double expected_rotation_deg = 45;
+  double tolerance_deg = 20;  // a match differs from the expectation by at most this
+};
+
+struct CableMatch {
+  int first_index, second_index;
+  double orientation_error_deg;  // |second - (first + rotation)| mod 180, in [0, 90]
+};
+
+struct HiddenCable {
+  int view;  // 1 = seen in view 1 only, 2 = seen in view 2 only
+  int cable_index;
+  double orientation_deg;
+  double expected_orientation_deg;  // where it should have been in the other view
+};
+
+struct CableViewComparison {
+  std::vector<CableMatch> matches;
+  std::vector<HiddenCable> hidden;
+};
+
+// One-to-one matching, smallest orientation error first (greedy; with the
+// one or two cables a view has this is also the optimal assignment in
+// practice). Orientations are taken modulo 180 deg.
+CableViewComparison compare_cable_views(const std::vector<Cable>& first,
+                                        const std::vector<Cable>& second,
+                                        const CableMatchParams& params);
+
+}  // namespace nadir

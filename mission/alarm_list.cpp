@@ -1,0 +1,76 @@
+// Latching, counting, acknowledging alarms.
+#include "mission/alarm_list.h"
+
+#include <algorithm>
+
+namespace nadir {
+
+const char* alarm_severity_name(AlarmSeverity severity) {
+  switch (severity) {
+    case AlarmSeverity::Warning: return "warning";
+    case AlarmSeverity::Caution: return "caution";
+    case AlarmSeverity::Advisory: return "advisory";
+  }
+  return "caution";
+}
+
+AlarmList::Raised AlarmList::raise(const std::string& key, AlarmSeverity severity,
+                                   const std::string& text, double t_s, bool blocks_progress) {
+  for (Alarm& a : alarms_) {
+    if (a.key != key || a.acknowledged) continue;
+    ++a.count;
+    a.last_raised_t_s = t_s;
+    a.text = text;
+    return {&a, true};
+  }
+  Alarm a;
+  a.id = next_id_++;
+  a.key = key;
+  a.severity = severity;
+  a.text = text;
+  a.raised_t_s = a.last_raised_t_s = t_s;
+  a.blocks_progress = blocks_progress;
+  alarms_.push_back(a);
+  return {&alarms_.back(), false};
+}
+
+bool AlarmList::acknowledge(int id, const std::string& who, double t_s) {
+  for (Alarm& a : alarms_) {
+    if (a.id != id || a.acknowledged) continue;
+    a.acknowledged = true;
+    a.acknowledged_by = who;
+    a.acknowledged_t_s = t_s;
+    return true;
+  }
+  return false;
+}
+
+const Alarm* AlarmList::find(int id) const {
+  for (const Alarm& a : alarms_)
+    if (a.id == id) return &a;
+  return nullptr;
+}
+
+std::vector<const Alarm*> AlarmList::unacknowledged() const {
+  std::vector<const Alarm*> open;
+  for (const Alarm& a : alarms_)
+    if (!a.acknowledged) open.push_back(&a);
+  return open;
+}
+
+bool AlarmList::any_blocking() const {
+  return std::any_of(alarms_.begin(), alarms_.end(),
+                     [](const Alarm& a) { return a.blocks_progress && !a.acknowledged; });
+}
+
+void AlarmList::restore(const Alarm& alarm) {
+  for (Alarm& a : alarms_)
+    if (a.id == alarm.id) {
+      a = alarm;
+      return;
+    }
+  alarms_.push_back(alarm);
+  next_id_ = std::max(next_id_, alarm.id + 1);
+}
+
+}  // namespace nadir

@@ -1,0 +1,25 @@
+// MissionConfig: the mission's own parameters (rotation, tolerances,
+// timeouts) and the analysis parameters it runs with.
+#pragma once
+
+#include <string>
+
+#include "engine/analysis/analysis_params.h"
+
+namespace nadir {
+
+struct MissionConfig {
+  std::string operator_name = "operator";
+  // Yaw change commanded between the captures. A cable parallel to the
+  // stereo baseline is invisible to stereo; 45 deg turns it well away.
+  double rotation_deg = 45;
+  double yaw_tolerance_deg = 2;  // "reached" when the yaw is this close...
+  double yaw_settle_s = 0.5;     // ...for this long (sway must not fake it)
+  double yaw_timeout_s = 20;     // then the operator is asked to retry or override
+  double lower_timeout_s = 120;  // no touch-down by then: caution
+  double track_lost_after_s = 2.0;
+  double control_period_s = 0.1;  // how often the vehicle is stepped and tracked
+  AnalysisParams analysis;
+};
+
+}  // namespace nadir

@@ -1,0 +1,75 @@
+// Robot-to-cell mapping and unsafe-move wording.
+#include "mission/robot_cell.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace nadir {
+
+RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseRecord& uav_now,
+                            double north_m, double east_m) {
+  const VehiclePoseRecord& at = capture.capture.pose;
+  const double yaw = at.yaw_deg * std::numbers::pi / 180.0;
+  const double right_e = std::cos(yaw), right_n = -std::sin(yaw);
+  const double fwd_e = std::sin(yaw), fwd_n = std::cos(yaw);
+  // Reference camera position at capture time (x east, y north).
+  const double cam_e = at.x_m + capture.capture.reference_camera_right_m * right_e;
+  const double cam_n = at.y_m + capture.capture.reference_camera_right_m * right_n;
+  const double de = uav_now.x_m + east_m - cam_e, dn = uav_now.y_m + north_m - cam_n;
+  RobotCell cell;
+  cell.x_m = de * right_e + dn * right_n;
+  cell.y_m = -(de * fwd_e + dn * fwd_n);
+  const PlaneGrid& grid = capture.analysis.grid;
+  double best = 1e30;
+  for (const CellPlane& c : grid.cells) {
+    if (!c.valid) continue;
+    const bool inside =
+        cell.x_m >= c.x_min_m && cell.x_m <= c.x_max_m && cell.y_m >= c.y_min_m && cell.y_m <= c.y_max_m;
+    const double d = std::hypot(cell.x_m - c.centroid_x_m, cell.y_m - c.centroid_y_m);
+    const double reach = std::hypot(c.x_max_m - c.x_min_m, c.y_max_m - c.y_min_m);
+    if ((inside || d < reach) && d < best) {
+      best = d;
+      cell.row = c.row;
+      cell.col = c.col;
+    }
+  }
+  return cell;
+}
+
+std::string unsafe_moves_text(const SiteAnalysis& a, int row, int col) {
+  const PlaneGrid& g = a.grid;
+  const Traversability& t = a.traversability;
+  const std::size_t i = std::size_t(row * g.cols + col);
+  const SafeMoves& safe = t.safe[i];
+  struct Move {
+    const char* name;
+    bool ok;
+    int dr, dc;
+  };
+  const Move moves[] = {{"right", safe.right, 0, 1},
+                        {"down", safe.down, 1, 0},
+                        {"left", safe.left, 0, -1},
+                        {"up", safe.up, -1, 0}};
+  std::string text;
+  for (const Move& m : moves) {
+    if (m.ok) continue;
+    const int r = row + m.dr, c = col + m.dc;
+    std::string why;
+    if (r < 0 || c < 0 || r >= g.rows || c >= g.cols) why = "leaves the analysed area";
+    else if (!t.acceptable[std::size_t(r * g.cols + c)]) why = "enters unacceptable terrain";
+    else if (!t.acceptable[i]) why = "starts from unacceptable terrain";
+    else why = "crosses a drop-off";
+    text += (text.empty() ? "" : "; ") + std::string("moving ") + m.name + " " + why;
+  }
+  if (text.empty()) return text;
+  return "Robot at cell (" + std::to_string(row) + ", " + std::to_string(col) + "): " + text;
+}
+
+double image_rotation_from_yaw_change_deg(double yaw_change_deg) {
+  double d = std::fmod(-yaw_change_deg, 180.0);
+  if (d > 90) d -= 180;
+  if (d <= -90) d += 180;
+  return d;
+}
+
+}  // namespace nadir

@@ -1,0 +1,31 @@
+// Where the tracked robot is on the terrain grid of the site's analysis, the
+// moves that are unsafe from there, and how a yaw change turns the image.
+#pragma once
+
+#include <string>
+
+#include "mission/mission_model.h"
+
+namespace nadir {
+
+struct RobotCell {
+  int row = -1, col = -1;  // -1: outside the analysed area
+  double x_m = 0, y_m = 0;  // robot in the capture's camera frame
+};
+
+// The robot at (north_m, east_m) from the UAV now, in the grid of `capture`
+// (taken from another pose). Assumes a level capture; the stereo rig looks
+// straight down with image up = the vehicle's nose.
+RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseRecord& uav_now,
+                            double north_m, double east_m);
+
+// "" when every move from the cell is safe; otherwise one sentence naming
+// each unsafe direction and why (drop-off, unacceptable terrain, edge).
+std::string unsafe_moves_text(const SiteAnalysis& analysis, int row, int col);
+
+// The change of every line's orientation in the nadir image when the UAV
+// yaws by yaw_change_deg (clockwise seen from above): -yaw_change_deg, in
+// (-90, 90]. The cross-view cable comparison uses the measured value.
+double image_rotation_from_yaw_change_deg(double yaw_change_deg);
+
+}  // namespace nadir

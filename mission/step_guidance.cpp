@@ -1,0 +1,108 @@
+// The words of each step.
+#include "mission/step_guidance.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "mission/mission.h"
+
+namespace nadir {
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0) {
+  char text[200];
+  std::snprintf(text, sizeof text, fmt, a, b);
+  return text;
+}
+
+bool alarm_open(const MissionModel& m, const std::string& key) {
+  for (const Alarm* a : m.alarms.unacknowledged())
+    if (a->key == key) return true;
+  return false;
+}
+
+StepGuidance capture_guidance(const MissionModel& m, int index) {
+  StepGuidance g;
+  g.title = index == 1 ? "1. Capture" : "3. Recapture";
+  if (!m.busy.empty()) {
+    g.instruction = m.busy + ". Hold the hover.";
+  } else {
+    g.instruction = "The capture failed. Check the stereo cameras, then retry.";
+    g.primary_label = "Retry capture";
+    g.primary_enabled = true;
+  }
+  g.next = index == 1 ? "Rotate the UAV 45 deg to reveal cables parallel to the baseline"
+                      : "Choose the deployment site";
+  return g;
+}
+
+StepGuidance site_guidance(const MissionModel& m) {
+  StepGuidance g;
+  g.title = "4. Choose site";
+  g.blocking = site_blockers(m);
+  if (m.site.row >= 0)
+    g.instruction = "Site: cell (" + std::to_string(m.site.row) + ", " + std::to_string(m.site.col) +
+                    ")" + (m.site.recommended ? format(", recommended, %.2f m clear", m.site.clearance_m)
+                                              : std::string(", chosen by you")) +
+                    ". Accept it, or click another cell.";
+  else
+    g.instruction = "No site recommended. Click a cell of the largest traversable region.";
+  if (!g.blocking.empty()) g.instruction += " Acknowledge the warnings or override with a reason.";
+  g.next = "Lower the robot on the tether";
+  g.primary_label = "Accept site";
+  g.primary_enabled = g.blocking.empty();
+  return g;
+}
+
+}  // namespace
+
+StepGuidance step_guidance(const MissionModel& m) {
+  StepGuidance g;
+  switch (m.state) {
+    case MissionState::Idle:
+      g = {"Start", "Hover over the survey area, then start the mission.", {},
+           "Capture a stereo view of the terrain", "Start mission", true};
+      break;
+    case MissionState::Capture1: g = capture_guidance(m, 1); break;
+    case MissionState::Rotate:
+      g.title = "2. Rotate";
+      g.instruction = format("Rotating: yaw %.1f deg, commanded %.1f deg.", m.vehicle.pose.yaw_deg,
+                             m.rotation_target_yaw_deg);
+      if (alarm_open(m, "yaw-timeout")) {
+        g.blocking.push_back("the vehicle did not reach the commanded yaw");
+        g.primary_label = "Re-command rotation";
+        g.primary_enabled = true;
+      }
+      g.next = "Recapture from the new heading";
+      break;
+    case MissionState::Capture2: g = capture_guidance(m, 2); break;
+    case MissionState::ChooseSite: g = site_guidance(m); break;
+    case MissionState::Lower:
+      g.title = "5. Lower";
+      g.instruction = format("Lowering the robot: %.2f m of tether out, altitude %.2f m.",
+                             m.vehicle.pose.tether_m, m.vehicle.pose.altitude_m);
+      g.next = "Track the robot from the nadir camera";
+      break;
+    case MissionState::Track:
+      g.title = "6. Track";
+      g.instruction = m.track.empty() || !m.track.back().detected
+                          ? std::string("Looking for the robot's marker.")
+                          : format("Robot at %.2f m, offset %.2f m. Keep it in view.",
+                                   m.track.back().range_m,
+                                   std::hypot(m.track.back().north_m, m.track.back().east_m));
+      g.next = "Finish the mission";
+      g.primary_label = "Finish mission";
+      g.primary_enabled = true;
+      break;
+    case MissionState::Done:
+      g = {"Done", "Mission completed. The archive holds every step.", {}, "", "", false};
+      break;
+    case MissionState::Aborted:
+      g = {"Aborted", "Mission aborted. The archive holds every step up to the abort.", {}, "", "",
+           false};
+      break;
+  }
+  return g;
+}
+
+}  // namespace nadir

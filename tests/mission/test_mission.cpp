@@ -1,0 +1,273 @@
+// The mission state machine driven through its interfaces with a stepped
+// clock: every transition and guard, the hidden-cable acknowledgement,
+// overrides, aborts from each state, timeouts, device loss and resume.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "mission/memory_store.h"
+#include "mission/mission.h"
+#include "mission/step_guidance.h"
+#include "tests/mission/fake_devices.h"
+
+namespace nadir {
+namespace {
+
+class MissionTest : public ::testing::Test {
+ protected:
+  void SetUp() override { make_mission(); }
+
+  void make_mission() {
+    MissionConfig config;
+    config.operator_name = "ann";
+    mission = std::make_unique<Mission>(MissionDevices{&vehicle, &stereo, &tracker}, store, clock,
+                                        config, /*synchronous_work=*/true);
+    MissionInfo info;
+    info.name = "test";
+    info.operator_name = "ann";
+    info.scene = "fake";
+    ASSERT_TRUE(mission->open(info).ok());
+  }
+
+  // Steps the clock until `done` or the time limit; true if done.
+  bool run_until(const std::function<bool()>& done, double limit_s = 120) {
+    for (double t = 0; t < limit_s; t += 0.1) {
+      if (done()) return true;
+      clock.advance(0.1);
+      mission->update();
+    }
+    return done();
+  }
+  bool run_until_state(MissionState s, double limit_s = 120) {
+    return run_until([&] { return mission->model().state == s; }, limit_s);
+  }
+  MissionState state() const { return mission->model().state; }
+  std::vector<std::string> transitions() const {
+    std::vector<std::string> to;
+    for (const MissionEvent& e : store.mission(mission->mission_id()).events)
+      if (e.kind == EventKind::Transition && e.data_json != "{}")
+        to.push_back(nlohmann::json::parse(e.data_json)["to"]);
+    return to;
+  }
+  void reach_choose_site() {
+    ASSERT_TRUE(mission->start());
+    ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+  }
+
+  ManualClock clock;
+  testing::FakeVehicle vehicle;
+  testing::FakeStereoSource stereo;
+  testing::FakeTrackSource tracker;
+  MemoryMissionStore store;
+  std::unique_ptr<Mission> mission;
+};
+
+TEST_F(MissionTest, FullMissionVisitsEveryStateInOrder) {
+  stereo.has_cable = false;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+  EXPECT_TRUE(mission->model().site.row >= 0) << "the recommended site is preselected";
+  EXPECT_TRUE(step_guidance(mission->model()).primary_enabled);
+  ASSERT_TRUE(mission->confirm());
+  ASSERT_TRUE(run_until_state(MissionState::Track));
+  ASSERT_TRUE(run_until([&] { return mission->model().track.size() >= 5; }));
+  ASSERT_TRUE(mission->confirm());
+  EXPECT_EQ(state(), MissionState::Done);
+  EXPECT_EQ(transitions(), (std::vector<std::string>{"Capture1", "Rotate", "Capture2", "ChooseSite",
+                                                     "Lower", "Track", "Done"}));
+  const auto& stored = store.mission(mission->mission_id());
+  EXPECT_EQ(stored.outcome, "completed");
+  EXPECT_EQ(stored.captures.size(), 2u);
+  EXPECT_EQ(stored.analyses.size(), 2u);
+  EXPECT_GE(stored.track.size(), 5u);
+  EXPECT_FALSE(stored.captures[0].left_png.empty());
+  EXPECT_FALSE(stored.captures[0].cloud_blob.empty());
+}
+
+TEST_F(MissionTest, RotateUsesTheMeasuredYawChange) {
+  stereo.has_cable = false;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::Capture2));
+  EXPECT_NEAR(vehicle.state().pose.yaw_deg, 45, 2.0);
+  ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+  const double measured =
+      mission->model().capture(2)->capture.pose.yaw_deg - mission->model().capture(1)->capture.pose.yaw_deg;
+  EXPECT_NEAR(mission->model().measured_rotation_deg, -measured, 1e-9);
+}
+
+TEST_F(MissionTest, HiddenCableBlocksLoweringUntilAcknowledged) {
+  reach_choose_site();  // the cable is parallel to the baseline in view 1 only
+  const auto open = mission->model().alarms.unacknowledged();
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0]->severity, AlarmSeverity::Warning);
+  EXPECT_NE(open[0]->text.find("Hidden cable"), std::string::npos);
+  EXPECT_FALSE(mission->accept_site());
+  EXPECT_EQ(state(), MissionState::ChooseSite);
+  EXPECT_FALSE(step_guidance(mission->model()).primary_enabled);
+  ASSERT_TRUE(mission->acknowledge(open[0]->id));
+  EXPECT_EQ(mission->model().alarms.find(open[0]->id)->acknowledged_by, "ann");
+  EXPECT_TRUE(mission->accept_site());
+  EXPECT_EQ(state(), MissionState::Lower);
+}
+
+TEST_F(MissionTest, CellOutsideTheLargestRegionNeedsAnOverrideWithAReason) {
+  stereo.has_cable = false;
+  reach_choose_site();
+  const CaptureOutcome* c = mission->model().site_capture();
+  // A platform cell: acceptable, but not in the largest region.
+  int row = -1, col = -1;
+  const auto& t = c->analysis.traversability;
+  const int largest = t.regions[std::size_t(t.largest_region)].id;
+  for (std::size_t i = 0; i < t.region_of_cell.size() && row < 0; ++i)
+    if (c->analysis.grid.cells[i].valid && t.region_of_cell[i] != largest) {
+      row = c->analysis.grid.cells[i].row;
+      col = c->analysis.grid.cells[i].col;
+    }
+  ASSERT_GE(row, 0);
+  ASSERT_TRUE(mission->choose_cell(row, col));
+  EXPECT_FALSE(mission->model().site.inside_largest_region);
+  EXPECT_FALSE(mission->accept_site());
+  EXPECT_FALSE(mission->override_site("")) << "an override needs a reason";
+  ASSERT_TRUE(mission->override_site("sample needed on the pallet"));
+  EXPECT_EQ(state(), MissionState::Lower);
+  bool recorded = false;
+  for (const MissionEvent& e : store.mission(mission->mission_id()).events)
+    if (e.kind == EventKind::Override)
+      recorded = e.data_json.find("sample needed on the pallet") != std::string::npos;
+  EXPECT_TRUE(recorded);
+}
+
+TEST_F(MissionTest, NoChooseSiteCommandsBeforeBothCaptures) {
+  EXPECT_FALSE(mission->choose_cell(1, 1));
+  EXPECT_FALSE(mission->accept_site());
+  ASSERT_TRUE(mission->start());
+  EXPECT_FALSE(mission->accept_site());
+  EXPECT_FALSE(mission->finish());
+}
+
+TEST_F(MissionTest, AbortFromEveryState) {
+  const MissionState targets[] = {MissionState::Idle,     MissionState::Capture1,
+                                  MissionState::Rotate,   MissionState::Capture2,
+                                  MissionState::ChooseSite, MissionState::Lower,
+                                  MissionState::Track};
+  for (MissionState target : targets) {
+    make_mission();
+    stereo.has_cable = false;
+    vehicle = testing::FakeVehicle{};
+    if (target != MissionState::Idle) {
+      ASSERT_TRUE(mission->start());
+    }
+    // Work runs inside update(): stop as soon as the target is entered.
+    const bool past_site = target == MissionState::Lower || target == MissionState::Track;
+    if (target != MissionState::Idle && target != MissionState::Capture1) {
+      ASSERT_TRUE(run_until_state(past_site ? MissionState::ChooseSite : target));
+    }
+    if (past_site) {
+      ASSERT_TRUE(mission->confirm());
+    }
+    if (target == MissionState::Track) {
+      ASSERT_TRUE(run_until_state(MissionState::Track));
+    }
+    ASSERT_EQ(state(), target);
+    ASSERT_TRUE(mission->abort("test")) << mission_state_name(target);
+    EXPECT_EQ(state(), MissionState::Aborted);
+    EXPECT_EQ(store.mission(mission->mission_id()).outcome, "aborted");
+    EXPECT_FALSE(mission->abort("again"));
+  }
+}
+
+TEST_F(MissionTest, YawTimeoutRaisesACautionAndConfirmRetries) {
+  stereo.has_cable = false;
+  vehicle.yaw_stuck = true;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::Rotate));
+  ASSERT_TRUE(run_until([&] { return !mission->model().alarms.unacknowledged().empty(); }, 30));
+  EXPECT_EQ(mission->model().alarms.unacknowledged()[0]->key, "yaw-timeout");
+  EXPECT_EQ(state(), MissionState::Rotate);
+  vehicle.yaw_stuck = false;
+  ASSERT_TRUE(mission->confirm());
+  EXPECT_TRUE(run_until_state(MissionState::Capture2, 10));
+}
+
+TEST_F(MissionTest, CaptureFailureRaisesAnAlarmAndRetryWorks) {
+  stereo.fail_next = true;
+  ASSERT_TRUE(mission->start());
+  mission->update();
+  EXPECT_EQ(state(), MissionState::Capture1);
+  ASSERT_EQ(mission->model().alarms.unacknowledged().size(), 1u);
+  EXPECT_NE(mission->model().alarms.unacknowledged()[0]->text.find("no frame"), std::string::npos);
+  ASSERT_TRUE(mission->confirm());
+  mission->update();
+  EXPECT_EQ(state(), MissionState::Rotate);
+}
+
+TEST_F(MissionTest, CameraLossDuringTrackingIsAnAlarmAndTheMissionGoesOn) {
+  stereo.has_cable = false;
+  reach_choose_site();
+  ASSERT_TRUE(mission->confirm());
+  ASSERT_TRUE(run_until_state(MissionState::Track));
+  tracker.lost_camera = true;
+  run_until([] { return false; }, 1.0);
+  const auto open = mission->model().alarms.unacknowledged();
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0]->key, "camera-lost");
+  EXPECT_GT(open[0]->count, 1) << "repeats are counted, not duplicated";
+  EXPECT_EQ(state(), MissionState::Track);
+  tracker.lost_camera = false;
+  const std::size_t before = mission->model().track.size();
+  run_until([] { return false; }, 1.0);
+  EXPECT_GT(mission->model().track.size(), before) << "tracking resumes when the camera is back";
+}
+
+TEST_F(MissionTest, LostTrackRaisesACaution) {
+  stereo.has_cable = false;
+  reach_choose_site();
+  ASSERT_TRUE(mission->confirm());
+  ASSERT_TRUE(run_until_state(MissionState::Track));
+  tracker.detected = false;
+  ASSERT_TRUE(run_until([&] {
+    for (const Alarm* a : mission->model().alarms.unacknowledged())
+      if (a->key == "track-lost") return true;
+    return false;
+  }, 5));
+}
+
+TEST_F(MissionTest, LowerTimeoutRaisesACaution) {
+  stereo.has_cable = false;
+  vehicle.ground_at_tether_m = 1e9;
+  reach_choose_site();
+  ASSERT_TRUE(mission->confirm());
+  ASSERT_TRUE(run_until([&] { return !mission->model().alarms.unacknowledged().empty(); }, 200));
+  EXPECT_EQ(mission->model().alarms.unacknowledged()[0]->key, "lower-timeout");
+  EXPECT_EQ(state(), MissionState::Lower);
+}
+
+TEST_F(MissionTest, ResumeContinuesFromTheLastState) {
+  stereo.has_cable = false;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::Rotate));
+  MissionModel saved = mission->model();
+  const std::int64_t id = mission->mission_id();
+  // "Crash": a new mission object continues the recorded one.
+  vehicle.command_yaw(0);
+  mission = std::make_unique<Mission>(MissionDevices{&vehicle, &stereo, &tracker}, store, clock,
+                                      MissionConfig{}, true);
+  ASSERT_TRUE(mission->resume(id, saved).ok());
+  EXPECT_EQ(state(), MissionState::Rotate);
+  EXPECT_NEAR(vehicle.state().commanded_yaw_deg, 45, 2) << "the rotation is re-commanded";
+  EXPECT_TRUE(run_until_state(MissionState::ChooseSite));
+}
+
+TEST(MissionTable, EveryStateButTheEndsCanAbort) {
+  for (int s = 0; s <= int(MissionState::Aborted); ++s) {
+    const auto to = next_state(MissionState(s), Trigger::Abort);
+    EXPECT_EQ(to.has_value(), !is_terminal(MissionState(s)));
+  }
+  EXPECT_FALSE(next_state(MissionState::Idle, Trigger::SiteAccepted));
+  EXPECT_EQ(*next_state(MissionState::ChooseSite, Trigger::SiteOverridden), MissionState::Lower);
+  for (int s = 0; s <= int(MissionState::Aborted); ++s)
+    EXPECT_EQ(mission_state_from_name(mission_state_name(MissionState(s))), MissionState(s));
+}
+
+}  // namespace
+}  // namespace nadir
