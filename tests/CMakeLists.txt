@@ -32,6 +32,9 @@ nadir_test(tracking nadir_tracking)
 nadir_test(cli nadir_analysis)
 nadir_test(mission nadir_mission)
 nadir_test(db nadir_db)
+nadir_test(ui nadir_ui)
+
+add_subdirectory(gui)
 
 add_subdirectory(bench)
 if(NADIR_FUZZ)

@@ -85,7 +85,8 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   // must have two clearly non-zero principal axes.
   Eigen::Matrix2d cov;
   cov << cxx, cxy, cxy, cyy;
-  const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::Vector2d eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
   if (!(eig[1] > 0) || !(eig[0] > 1e-8 * eig[1])) return;
 
   // Normal equations in centred coordinates (x - mean_x, y - mean_y, 1): the
@@ -140,8 +141,8 @@ double cell_area_m2(const PlaneGrid& grid, const CellPlane& cell) {
   const std::array<std::array<double, 2>, 4> px{{{r0, c0}, {r0, c1}, {r1, c1}, {r1, c0}}};
   std::array<std::array<double, 3>, 4> g;
   for (int k = 0; k < 4; ++k)
-    g[std::size_t(k)] = terrain_detail::pixel_on_plane(grid, cell, px[std::size_t(k)][0],
-                                                       px[std::size_t(k)][1]);
+    g[std::size_t(k)] =
+        terrain_detail::pixel_on_plane(grid, cell, px[std::size_t(k)][0], px[std::size_t(k)][1]);
   double twice = 0;
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& p = g[k];
@@ -216,8 +217,10 @@ int PlaneGrid::cell_index_of_pixel(double row_px, double col_px) const {
 
 PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
   PlaneGrid grid;
-  grid.rows = std::max(1, params.grid_rows);
-  grid.cols = std::max(1, params.grid_cols);
+  // At most 4096 cells a side (one a pixel for any camera we use), so a wild
+  // parameter cannot ask for an impossible allocation.
+  grid.rows = std::clamp(params.grid_rows, 1, 4096);
+  grid.cols = std::clamp(params.grid_cols, 1, 4096);
   grid.width_px = std::max(0, cloud.width);
   grid.height_px = std::max(0, cloud.height);
   const std::size_t ncells = std::size_t(grid.rows) * std::size_t(grid.cols);
@@ -234,46 +237,81 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
       cell.kurtosis = std::numeric_limits<double>::quiet_NaN();
     }
 
-  // The single pass: route each point to its cell and accumulate.
+  // The single pass. Points of one cell usually come in runs (a cell row of
+  // pixels), so sums are kept in locals for the current run and added to the
+  // cell when the run ends: the hot loop then never round-trips memory.
   const std::vector<int> row_bin = bin_lookup(grid.height_px, grid.rows);
   const std::vector<int> col_bin = bin_lookup(grid.width_px, grid.cols);
   std::vector<CellSums> sums(ncells);
   LineSums cam_cols, cam_rows;
   const double col_ref = 0.5 * grid.width_px, row_ref = 0.5 * grid.height_px;
+  const std::size_t cols = std::size_t(grid.cols);
+  std::size_t cur = ncells;  // cell of the current run; ncells = none
+  CellSums run;              // the run's sums, shifted by its cell's reference
+  const auto flush = [&]() {
+    if (cur == ncells || run.n == 0) return;
+    CellSums& s = sums[cur];
+    s.n += run.n;
+    s.sx += run.sx;
+    s.sy += run.sy;
+    s.sz += run.sz;
+    s.sxx += run.sxx;
+    s.sxy += run.sxy;
+    s.syy += run.syy;
+    s.sxz += run.sxz;
+    s.syz += run.syz;
+    s.szz += run.szz;
+    s.x_min = std::min(s.x_min, run.x_min);
+    s.x_max = std::max(s.x_max, run.x_max);
+    s.y_min = std::min(s.y_min, run.y_min);
+    s.y_max = std::max(s.y_max, run.y_max);
+  };
   for (const CloudPoint& p : cloud.points) {
     if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
     const double x = p.x_m, y = p.y_m, z = p.z_m;
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
-    CellSums& s = sums[std::size_t(row_bin[p.row]) * std::size_t(grid.cols) +
-                       std::size_t(col_bin[p.col])];
-    if (s.n == 0) {
-      s.x0 = x;
-      s.y0 = y;
-      s.z0 = z;
-      s.x_min = s.x_max = x;
-      s.y_min = s.y_max = y;
+    if (!std::isfinite(x + y + z)) continue;  // any NaN or infinity (or overflow)
+    const std::size_t cell = std::size_t(row_bin[p.row]) * cols + std::size_t(col_bin[p.col]);
+    if (cell != cur) {
+      flush();
+      cur = cell;
+      CellSums& s = sums[cell];
+      if (s.n == 0) {  // the cell's first point becomes its shift
+        s.x0 = x;
+        s.y0 = y;
+        s.z0 = z;
+        s.x_min = s.x_max = x;
+        s.y_min = s.y_max = y;
+      }
+      run = CellSums{};
+      run.x0 = s.x0;
+      run.y0 = s.y0;
+      run.z0 = s.z0;
+      run.x_min = run.x_max = x;
+      run.y_min = run.y_max = y;
+      // The camera fit needs far fewer samples than there are points: one a
+      // run (about 15 000 on a dense cloud) keeps the division out of the loop.
+      if (z > 0) {
+        cam_cols.add(p.col - col_ref, x / z);
+        cam_rows.add(p.row - row_ref, y / z);
+      }
     }
-    const double dx = x - s.x0, dy = y - s.y0, dz = z - s.z0;
-    ++s.n;
-    s.sx += dx;
-    s.sy += dy;
-    s.sz += dz;
-    s.sxx += dx * dx;
-    s.sxy += dx * dy;
-    s.syy += dy * dy;
-    s.sxz += dx * dz;
-    s.syz += dy * dz;
-    s.szz += dz * dz;
-    s.x_min = std::min(s.x_min, x);
-    s.x_max = std::max(s.x_max, x);
-    s.y_min = std::min(s.y_min, y);
-    s.y_max = std::max(s.y_max, y);
-    if (z > 0) {
-      const double inv_z = 1.0 / z;
-      cam_cols.add(p.col - col_ref, x * inv_z);
-      cam_rows.add(p.row - row_ref, y * inv_z);
-    }
+    const double dx = x - run.x0, dy = y - run.y0, dz = z - run.z0;
+    ++run.n;
+    run.sx += dx;
+    run.sy += dy;
+    run.sz += dz;
+    run.sxx += dx * dx;
+    run.sxy += dx * dy;
+    run.syy += dy * dy;
+    run.sxz += dx * dz;
+    run.syz += dy * dz;
+    run.szz += dz * dz;
+    run.x_min = std::min(run.x_min, x);
+    run.x_max = std::max(run.x_max, x);
+    run.y_min = std::min(run.y_min, y);
+    run.y_max = std::max(run.y_max, y);
   }
+  flush();
   fit_camera(cam_cols, cam_rows, col_ref, row_ref, grid);
 
   int valid = 0;
@@ -334,12 +372,13 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
 }
 
 std::optional<std::array<double, 2>> pixel_to_ground_m(const PlaneGrid& grid, double row_px,
-                                                        double col_px) {
+                                                       double col_px) {
   const int idx = grid.cell_index_of_pixel(row_px, col_px);
   if (idx < 0) return std::nullopt;
   const int cell = nearest_valid_cell(grid, idx / grid.cols, idx % grid.cols);
   if (cell < 0) return std::nullopt;
-  const auto g = terrain_detail::pixel_on_plane(grid, grid.cells[std::size_t(cell)], row_px, col_px);
+  const auto g =
+      terrain_detail::pixel_on_plane(grid, grid.cells[std::size_t(cell)], row_px, col_px);
   return std::array<double, 2>{g[0], g[1]};
 }
 

@@ -19,9 +19,9 @@ struct CellPlane {
   int points = 0;        // points that fell into the cell
   // Enough points and not degenerate (points not all on one line or one spot).
   bool valid = false;
-  double a = 0, b = 0, c = 0;               // z = a*x + b*y + c
-  std::array<double, 3> normal{0, 0, 1};    // (-a, -b, 1) / |.|, unit length
-  double slope_deg = 0;                     // angle between normal and z axis
+  double a = 0, b = 0, c = 0;             // z = a*x + b*y + c
+  std::array<double, 3> normal{0, 0, 1};  // (-a, -b, 1) / |.|, unit length
+  double slope_deg = 0;                   // angle between normal and z axis
   // Mean angle between this normal and those of the valid 8-neighbours; 0
   // when there are none (valid_neighbors == 0), which makes it unacceptable.
   double neighbor_angle_deg = 0;
@@ -70,6 +70,6 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params);
 // nearest valid cell). Without a camera model, the nearest valid cell's
 // centroid. nullopt when no cell is valid or the pixel is not finite.
 std::optional<std::array<double, 2>> pixel_to_ground_m(const PlaneGrid& grid, double row_px,
-                                                        double col_px);
+                                                       double col_px);
 
 }  // namespace nadir

@@ -18,12 +18,14 @@ struct Segment {
   Point2 p, q;
 };
 
-double distance_to_segment_m(const Point2& x, const Segment& s) {
+// Squared distances throughout: one square root per cell at the end.
+double distance2_to_segment_m2(const Point2& x, const Segment& s) {
   const double dx = s.q[0] - s.p[0], dy = s.q[1] - s.p[1];
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0 ? ((x[0] - s.p[0]) * dx + (x[1] - s.p[1]) * dy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(x[0] - (s.p[0] + t * dx), x[1] - (s.p[1] + t * dy));
+  const double ex = x[0] - (s.p[0] + t * dx), ey = x[1] - (s.p[1] + t * dy);
+  return ex * ex + ey * ey;
 }
 
 Point2 ground_xy(const PlaneGrid& grid, const CellPlane& cell, double row_px, double col_px) {
@@ -85,6 +87,11 @@ SiteRecommendation recommend_site(const PlaneGrid& grid, const Traversability& t
   }
   const int region = trav.largest_region;
   const Region& cells = trav.regions[std::size_t(region)];
+  for (int idx : cells.cells)
+    if (idx < 0 || std::size_t(idx) >= n) {
+      site.reason = "terrain analysis does not match the plane grid";
+      return site;
+    }
 
   // Obstacles as ground segments: the region's boundary (borders towards any
   // cell outside the region or beyond the image edge) and every drop-off.
@@ -116,10 +123,13 @@ SiteRecommendation recommend_site(const PlaneGrid& grid, const Traversability& t
     const double row_px = 0.5 * (cell.row0 + cell.row1 - 1);
     const double col_px = 0.5 * (cell.col0 + cell.col1 - 1);
     const Point2 centre = ground_xy(grid, cell, row_px, col_px);
-    for (const Segment& s : obstacles)
-      clearance[k] = std::min(clearance[k], distance_to_segment_m(centre, s));
-    for (const GroundPoint& h : hazards_m)
-      clearance[k] = std::min(clearance[k], std::hypot(centre[0] - h.x_m, centre[1] - h.y_m));
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const Segment& s : obstacles) d2 = std::min(d2, distance2_to_segment_m2(centre, s));
+    for (const GroundPoint& h : hazards_m) {
+      const double hx = centre[0] - h.x_m, hy = centre[1] - h.y_m;
+      d2 = std::min(d2, hx * hx + hy * hy);
+    }
+    clearance[k] = std::sqrt(d2);
     centre_px2[k] = (row_px - centre_row) * (row_px - centre_row) +
                     (col_px - centre_col) * (col_px - centre_col);
   }

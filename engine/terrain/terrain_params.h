@@ -5,8 +5,9 @@
 namespace nadir {
 
 struct TerrainParams {
-  // Grid of best-fit planes over the image: cells are half-open pixel ranges,
-  // row0 = r * height / grid_rows (integer division), same for columns.
+  // Grid of best-fit planes over the image (each clamped to 1..4096). Cells
+  // are half-open pixel ranges: row0 = r * height / grid_rows (integer
+  // division), row1 = the next cell's row0; the same for columns.
   int grid_rows = 30;
   int grid_cols = 30;
   // A cell needs at least this many points for a plane (3 points always fit

@@ -86,7 +86,8 @@ struct UnionFind {
 Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params) {
   Traversability t;
   const std::size_t n = grid.cells.size();
-  const bool shaped = n == std::size_t(std::max(grid.rows, 0)) * std::size_t(std::max(grid.cols, 0));
+  const bool shaped =
+      n == std::size_t(std::max(grid.rows, 0)) * std::size_t(std::max(grid.cols, 0));
   const double adaptive = grid.mean_points_per_cell > 0
                               ? params.density_limit_base / grid.mean_points_per_cell
                               : params.robot_slope_limit_deg;

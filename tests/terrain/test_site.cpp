@@ -1,0 +1,142 @@
+// Site recommendation: clearance from the region boundary (image edge
+// included), drop-offs and hazards; no site without a region.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/terrain/site.h"
+#include "tests/support/synthetic_cloud.h"
+#include "tests/terrain/terrain_fixtures.h"
+
+namespace nadir {
+namespace {
+
+using terrain_test::focal_px;
+using terrain_test::platform_on_cells;
+
+struct Analysed {
+  PlaneGrid grid;
+  Traversability trav;
+};
+
+Analysed analyse(const testing::SyntheticScene& s) {
+  Analysed a;
+  a.grid = fit_plane_grid(testing::make_synthetic_cloud(s), TerrainParams{});
+  a.trav = analyze_traversability(a.grid, TerrainParams{});
+  return a;
+}
+
+// Ground point of a cell's central pixel on flat ground at 1.5 m.
+std::array<double, 2> flat_centre(const CellPlane& c, double f) {
+  const double row = 0.5 * (c.row0 + c.row1 - 1), col = 0.5 * (c.col0 + c.col1 - 1);
+  return {1.5 * (col - 319.5) / f, 1.5 * (row - 239.5) / f};
+}
+
+TEST(Site, FlatGroundSiteIsCentral) {
+  const testing::SyntheticScene s;
+  const Analysed a = analyse(s);
+  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  ASSERT_TRUE(site.found) << site.reason;
+  // Rows 14 and 15 are equally far (232 px) from the top/bottom image edge;
+  // among the many columns that far from the side edges, column 15 (centre
+  // pixel 330) is nearest the image centre; row 14 wins the exact tie.
+  EXPECT_EQ(site.row, 14);
+  EXPECT_EQ(site.col, 15);
+  EXPECT_NEAR(site.clearance_m, 232.0 * 1.5 / focal_px(s), 1e-4);  // 0.507 m
+}
+
+TEST(Site, HazardsPushTheSiteAway) {
+  const testing::SyntheticScene s;
+  const Analysed a = analyse(s);
+  const std::vector<GroundPoint> hazard{{0.0, 0.0}};  // under the image centre
+  const SiteRecommendation site = recommend_site(a.grid, a.trav, hazard);
+  ASSERT_TRUE(site.found);
+  const auto centre = flat_centre(a.grid.at(site.row, site.col), focal_px(s));
+  const double to_hazard = std::hypot(centre[0], centre[1]);
+  EXPECT_GE(to_hazard, site.clearance_m - 1e-9);
+  // Best trade-off: halfway between the hazard and a side edge (0.70 m away)
+  // on the horizontal centre line, within one cell pitch.
+  EXPECT_NEAR(site.clearance_m, 0.35, 0.03);
+  EXPECT_NEAR(std::abs(centre[0]), 0.35, 0.05);
+  EXPECT_LT(std::abs(centre[1]), 0.06);  // within two cell rows of the centre line
+
+  // A line of hazards (a cable on the ground) along the vertical centre line.
+  std::vector<GroundPoint> cable;
+  for (int k = -60; k <= 60; ++k) cable.push_back({0.1, 0.01 * k});
+  const SiteRecommendation away = recommend_site(a.grid, a.trav, cable);
+  ASSERT_TRUE(away.found);
+  const auto c2 = flat_centre(a.grid.at(away.row, away.col), focal_px(s));
+  EXPECT_LT(c2[0], 0.0);  // the wider side, left of the cable
+  EXPECT_NEAR(away.clearance_m, std::min(c2[0] + 0.6995, 0.1 - c2[0]), 1e-3);
+}
+
+TEST(Site, StaysOffThePlatformAndAwayFromItsEdges) {
+  const Analysed a = analyse(platform_on_cells(10, 20, 10, 20, 0.1));
+  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  ASSERT_TRUE(site.found);
+  EXPECT_EQ(a.trav.region_of_cell[std::size_t(site.row * 30 + site.col)], 0);
+  // The ground ring is at most 10 cells wide: clearance is bounded by half a
+  // ring width (10 cells x 16 rows x 1.5 m / f / 2 = 0.175 m), or a little more
+  // in the corners.
+  EXPECT_GT(site.clearance_m, 0.1);
+  EXPECT_LT(site.clearance_m, 0.3);
+}
+
+// A drop-off inside the region (the thesis' Figure 3.23) is kept clear of too.
+TEST(Site, DropOffInsideTheRegionCounts) {
+  const testing::SyntheticScene s;
+  Analysed a = analyse(s);
+  a.trav.dropoffs.push_back({14 * 30 + 15, 15 * 30 + 15, 0.06});
+  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  ASSERT_TRUE(site.found);
+  EXPECT_FALSE(site.row == 14 && site.col == 15);
+  EXPECT_LT(site.clearance_m, 232.0 * 1.5 / focal_px(s) - 1e-3);
+}
+
+TEST(Site, NoRegionMeansNoSite) {
+  const PlaneGrid empty = fit_plane_grid(PointCloud{}, TerrainParams{});
+  const Traversability t = analyze_traversability(empty, TerrainParams{});
+  const SiteRecommendation site = recommend_site(empty, t, {});
+  EXPECT_FALSE(site.found);
+  EXPECT_FALSE(site.reason.empty());
+
+  PointCloud holes = testing::make_synthetic_cloud(testing::SyntheticScene{});
+  holes.points.clear();
+  const PlaneGrid g = fit_plane_grid(holes, TerrainParams{});
+  const SiteRecommendation none = recommend_site(g, analyze_traversability(g, TerrainParams{}), {});
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.reason.find("no traversable region"), std::string::npos);
+
+  EXPECT_FALSE(recommend_site(g, Traversability{}, {}).found);  // mismatched inputs
+}
+
+// Not a benchmark (those live in tests/bench): prints the cost of a dense
+// cloud's analysis for the record, asserts nothing about time.
+TEST(Site, ReportsDenseCloudTiming) {
+  const PointCloud cloud = testing::make_synthetic_cloud(testing::SyntheticScene{});
+  const int reps = 30;
+  double fit_ms = 1e9, trav_ms = 1e9, site_ms = 1e9;  // best of reps: least disturbed
+  for (int k = 0; k < reps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlaneGrid g = fit_plane_grid(cloud, TerrainParams{});
+    const auto t1 = std::chrono::steady_clock::now();
+    const Traversability t = analyze_traversability(g, TerrainParams{});
+    const auto t2 = std::chrono::steady_clock::now();
+    const SiteRecommendation site = recommend_site(g, t, {});
+    const auto t3 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(site.found);
+    fit_ms = std::min(fit_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    trav_ms = std::min(trav_ms, std::chrono::duration<double, std::milli>(t2 - t1).count());
+    site_ms = std::min(site_ms, std::chrono::duration<double, std::milli>(t3 - t2).count());
+  }
+  std::printf(
+      "dense 640x480, best of %d: fit_plane_grid %.3f ms, analyze_traversability %.3f ms, "
+      "recommend_site %.3f ms\n",
+      reps, fit_ms, trav_ms, site_ms);
+}
+
+}  // namespace
+}  // namespace nadir
