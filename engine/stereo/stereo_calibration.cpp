@@ -19,14 +19,33 @@ std::string size_text(const cv::Mat& m) {
   return std::to_string(m.rows) + "x" + std::to_string(m.cols);
 }
 
+// OpenCV 4.6 raises YAML syntax errors with the reason in e.func as
+// "(<line>): <reason>"; turn that into "line <n>: <reason>".
+std::string describe(const cv::Exception& e) {
+  if (e.code == cv::Error::StsParseError && e.func.size() > 3 && e.func[0] == '(') {
+    const std::size_t close = e.func.find("): ");
+    if (close != std::string::npos)
+      return "line " + e.func.substr(1, close - 1) + ": " + e.func.substr(close + 3);
+  }
+  return e.err;
+}
+
 bool all_finite(const cv::Mat& m) { return cv::checkRange(m, true, nullptr, -1e12, 1e12); }
 
 // Reads one matrix key as CV_64F, or says which key is missing or not a matrix.
-Expected<cv::Mat> read_matrix(const cv::FileStorage& fs, const char* key, const std::string& where) {
+Expected<cv::Mat> read_matrix(const cv::FileStorage& fs, const char* key,
+                              const std::string& where) {
   const cv::FileNode node = fs[key];
   if (node.empty() || node.isNone()) return Error{where + ": missing key '" + key + "'"};
-  if (!node.isMap() || node["data"].empty())
+  if (!node.isMap()) return Error{where + ": key '" + key + "' is not an opencv-matrix"};
+  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+  if (!rows.isInt() || !cols.isInt() || !data.isSeq() || !node["dt"].isString())
     return Error{where + ": key '" + key + "' is not an opencv-matrix"};
+  // Checked here because OpenCV asserts on it with an unreadable message.
+  const long long expected_values = static_cast<long long>(int(rows)) * int(cols);
+  if (int(rows) < 0 || int(cols) < 0 || expected_values != static_cast<long long>(data.size()))
+    return Error{where + ": key '" + key + "' is " + std::to_string(int(rows)) + "x" +
+                 std::to_string(int(cols)) + " but has " + std::to_string(data.size()) + " values"};
   cv::Mat m;
   node >> m;
   if (m.empty()) return Error{where + ": key '" + key + "' is an empty matrix"};
@@ -143,9 +162,8 @@ Expected<StereoCalibration> load_stereo_calibration(const std::string& path) {
     if (Status s = validate_stereo_calibration(calib, path); !s) return s.error();
     return calib;
   } catch (const cv::Exception& e) {
-    // FileStorage reports parse errors as exceptions; e.err is the reason
-    // without OpenCV's source location.
-    return Error{path + ": cannot parse: " + e.err};
+    // FileStorage reports parse errors as exceptions.
+    return Error{path + ": cannot parse: " + describe(e)};
   }
 }
 

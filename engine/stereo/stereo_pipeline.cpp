@@ -82,8 +82,7 @@ Status validate_stereo_params(const StereoParams& p) {
   if (p.uniqueness_ratio < 0 || p.uniqueness_ratio > 100)
     return Error{"stereo params: uniqueness_ratio " + std::to_string(p.uniqueness_ratio) +
                  " is outside 0..100"};
-  if (p.texture_threshold < 0)
-    return Error{"stereo params: texture_threshold is negative"};
+  if (p.texture_threshold < 0) return Error{"stereo params: texture_threshold is negative"};
   if (p.speckle_window_size < 0 || p.speckle_range < 0)
     return Error{"stereo params: speckle_window_size and speckle_range must be >= 0"};
   if (!(p.min_depth_m >= 0) || !(p.max_depth_m > p.min_depth_m))
@@ -151,7 +150,8 @@ StereoPipeline::StereoPipeline(const StereoCalibration& calib, const StereoParam
     // stereoRectify turns a rig with a mostly vertical baseline into
     // vertically rectified images; the matchers only search along rows.
     if (std::abs(P2.at<double>(1, 3)) > std::abs(P2.at<double>(0, 3))) {
-      m.status = Error{"calibration: the baseline is vertical; only side-by-side rigs are supported"};
+      m.status =
+          Error{"calibration: the baseline is vertical; only side-by-side rigs are supported"};
       return;
     }
     // Fixed-point maps (CV_16SC2) make remap about twice as fast as float maps.
@@ -240,9 +240,12 @@ Expected<PointCloud> StereoPipeline::reproject(const cv::Mat& disparity_16,
   cloud.image.width = m.size.width;
   cloud.image.height = m.size.height;
   cloud.image.rgb.resize(std::size_t(m.size.area()) * 3);
-  {
+  try {
     cv::Mat rgb(m.size, CV_8UC3, cloud.image.rgb.data());
-    cv::cvtColor(left_rect, rgb, left_rect.channels() == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_GRAY2RGB);
+    cv::cvtColor(left_rect, rgb,
+                 left_rect.channels() == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_GRAY2RGB);
+  } catch (const cv::Exception& e) {
+    return Error{"stereo reprojection failed: " + e.err};
   }
 
   // [X Y Z W]^T = Q [u v d 1]^T, point = (X, Y, Z) / W. For a side-by-side
@@ -297,12 +300,7 @@ Expected<PointCloud> StereoPipeline::compute(const cv::Mat& left, const cv::Mat&
   if (Status s = disparity(left_grey, right_grey, disp); !s) return s.error();
   const double disparity_ms = stage.elapsed_ms();
   stage.restart();
-  Expected<PointCloud> cloud = Error{};
-  try {
-    cloud = reproject(disp, left_rect);
-  } catch (const cv::Exception& e) {
-    return Error{"stereo reprojection failed: " + e.err};
-  }
+  Expected<PointCloud> cloud = reproject(disp, left_rect);
   if (timings) {
     timings->rectify_ms = rectify_ms;
     timings->disparity_ms = disparity_ms;

@@ -44,7 +44,7 @@ class Texture {
 struct Layer {
   double disparity_px = 0;
   double depth_m = 0;
-  std::function<bool(double u, double v)> covers;     // in left-image coordinates
+  std::function<bool(double u, double v)> covers;      // in left-image coordinates
   std::function<float(double u, double v)> intensity;  // 0..255
 };
 
@@ -119,7 +119,7 @@ inline Layer shaded_bar(double f_px, double baseline_m, double depth_m, bool hor
   auto across = [horizontal](double u, double v) { return horizontal ? v : u; };
   layer.covers = [=](double u, double v) { return std::abs(across(u, v) - center_px) <= half; };
   layer.intensity = [=](double u, double v) {
-    const double t = (across(u, v) - center_px) / half;  // -1..1 across the bar
+    const double t = (across(u, v) - center_px) / half;            // -1..1 across the bar
     return float(60 + 150 * std::sqrt(std::max(0.0, 1 - t * t)));  // lit from the front
   };
   return layer;

@@ -67,8 +67,8 @@ TEST(StereoCalibration, IdealRigFollowsOpenCvConventions) {
 
   // And OpenCV's rectification agrees: Q gives Z = f*B/d with d > 0.
   cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(rig.K1, rig.D1, rig.K2, rig.D2, rig.image_size, rig.R, rig.T, R1, R2, P1, P2,
-                    Q, cv::CALIB_ZERO_DISPARITY, 0);
+  cv::stereoRectify(rig.K1, rig.D1, rig.K2, rig.D2, rig.image_size, rig.R, rig.T, R1, R2, P1, P2, Q,
+                    cv::CALIB_ZERO_DISPARITY, 0);
   const double d_px = f_px * 0.24 / z_m;
   EXPECT_NEAR(Q.at<double>(2, 3) / (Q.at<double>(3, 2) * d_px + Q.at<double>(3, 3)), z_m, 1e-6);
 }
@@ -88,14 +88,18 @@ TEST_F(CalibrationFiles, RoundTripKeepsEveryValue) {
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(back->image_size, calib.image_size);
   EXPECT_EQ(back->comment, "test rig");
-  for (auto [a, b] : {std::pair{&calib.K1, &back->K1}, {&calib.D1, &back->D1},
-                      {&calib.K2, &back->K2}, {&calib.D2, &back->D2},
-                      {&calib.R, &back->R}, {&calib.T, &back->T}})
+  for (auto [a, b] : {std::pair{&calib.K1, &back->K1},
+                      {&calib.D1, &back->D1},
+                      {&calib.K2, &back->K2},
+                      {&calib.D2, &back->D2},
+                      {&calib.R, &back->R},
+                      {&calib.T, &back->T}})
     EXPECT_LT(max_abs_diff(*a, *b), 1e-12);
 }
 
 TEST(StereoCalibration, ShippedSimulatorRigIsTheIdealRig) {
-  const std::string path = std::string(NADIR_SOURCE_DIR) + "/assets/calibration/sim_stereo_640x480.yaml";
+  const std::string path =
+      std::string(NADIR_SOURCE_DIR) + "/assets/calibration/sim_stereo_640x480.yaml";
   Expected<StereoCalibration> shipped = load_stereo_calibration(path);
   ASSERT_TRUE(shipped.ok()) << shipped.error().message;
   const StereoCalibration ideal = make_ideal_stereo_rig(640, 480, 50, 0.24);
@@ -140,9 +144,14 @@ TEST_F(CalibrationFiles, WrongMatrixSize) {
   const std::size_t at = text.find("K1: !!opencv-matrix");
   const std::size_t end = text.find("D1:");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, end - at,
-               "K1: !!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [ 1., 0., 0., 1. ]\n");
+  text.replace(
+      at, end - at,
+      "K1: !!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [ 1., 0., 0., 1. ]\n");
   expect_load_error(write("k1_2x2.yaml", text), "K1 is 2x2, expected 3x3");
+
+  std::string extra = valid_text();
+  extra.replace(extra.find("0., 0., 0., 1. ]"), 16, "0., 0., 0., 1., 5. ]");  // R: 10 values
+  expect_load_error(write("r_10.yaml", extra), "key 'R' is 3x3 but has 10 values");
 }
 
 TEST_F(CalibrationFiles, NotAMatrixOrNotANumber) {
@@ -172,10 +181,11 @@ TEST_F(CalibrationFiles, BadValues) {
 }
 
 TEST_F(CalibrationFiles, Garbage) {
-  expect_load_error(write("garbage.yaml", "%YAML:1.0\n---\nK1: [ 1, 2\n  : : ]]\n"), "");
+  expect_load_error(write("garbage.yaml", "%YAML:1.0\n---\nK1: [ 1, 2\n  : : ]]\n"),
+                    "cannot parse: line 4:");
   expect_load_error(write("binary.yaml", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), "");
   expect_load_error(write("text.yaml", "hello world\n"), "");
-  expect_load_error(write("list.yaml", "%YAML:1.0\n---\n- 1\n- 2\n"), "");
+  expect_load_error(write("list.yaml", "%YAML:1.0\n---\n- 1\n- 2\n"), "not a map");
 }
 
 }  // namespace
