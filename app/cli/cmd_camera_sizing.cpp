@@ -23,14 +23,16 @@ struct SizingOptions {
 int run(const SizingOptions& opt) {
   if (!(opt.tag_size_m > 0)) return fail_bad_input("--tag-size-m must be positive");
   if (!(opt.min_px > 0)) return fail_bad_input("--min-px must be positive");
-  std::printf("Tag %.3f m across its detection edge, resolvable at %.1f px (measured decode "
-              "threshold of %s, no decimation)\n",
-              opt.tag_size_m, opt.min_px, TagDetectorParams{}.family.c_str());
+  std::printf(
+      "Tag %.3f m across its detection edge, resolvable at %.1f px (measured decode "
+      "threshold of %s, no decimation)\n",
+      opt.tag_size_m, opt.min_px, TagDetectorParams{}.family.c_str());
   std::printf("%-11s %9s %11s %13s %13s %9s\n", "resolution", "hfov_deg", "predicted_m",
               "thesis_S.D._m", "thesis_V.D._m", "ratio_SD");
   json rows = json::array();
   for (const ThesisSizingCell& c : thesis_table_4_3()) {
-    const double range_m = range_for_tag_pixels_m(c.width_px, c.hfov_deg, opt.tag_size_m, opt.min_px);
+    const double range_m =
+        range_for_tag_pixels_m(c.width_px, c.hfov_deg, opt.tag_size_m, opt.min_px);
     const std::string res = std::to_string(c.width_px) + "x" + std::to_string(c.height_px);
     std::printf("%-11s %9.1f %11.1f %13.0f %13.0f %9.2f\n", res.c_str(), c.hfov_deg, range_m,
                 c.static_range_m, c.vibration_range_m, range_m / c.static_range_m);
@@ -41,8 +43,9 @@ int run(const SizingOptions& opt) {
                     {"thesis_static_range_m", c.static_range_m},
                     {"thesis_vibration_range_m", c.vibration_range_m}});
   }
-  std::printf("Predicted: decoding range of a centred, face-on tag (pinhole). The thesis' "
-              "figures are ARToolKit measurements (tag ~8.7 px wide).\n");
+  std::printf(
+      "Predicted: decoding range of a centred, face-on tag (pinhole). The thesis' "
+      "figures are ARToolKit measurements (tag ~8.7 px wide).\n");
   if (opt.json_out.empty()) return kExitOk;
   const std::string text = json{{"tag_size_m", opt.tag_size_m},
                                 {"min_px", opt.min_px},

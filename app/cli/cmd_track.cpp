@@ -34,7 +34,8 @@ struct TrackOptions {
 
 bool is_image_file(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   for (const char* e : {".jpg", ".jpeg", ".png", ".bmp", ".pgm", ".ppm", ".tif", ".tiff"})
     if (ext == e) return true;
   return false;
@@ -47,7 +48,8 @@ Expected<std::vector<std::string>> list_inputs(const std::string& input) {
   if (!fs::is_directory(input, ec)) return Error{input + ": no such file or directory"};
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(input, ec))
-    if (entry.is_regular_file(ec) && is_image_file(entry.path())) files.push_back(entry.path().string());
+    if (entry.is_regular_file(ec) && is_image_file(entry.path()))
+      files.push_back(entry.path().string());
   if (ec) return Error{input + ": cannot list (" + ec.message() + ")"};
   if (files.empty()) return Error{input + ": no images (.jpg, .png, .bmp, .pgm, .ppm, .tif)"};
   std::sort(files.begin(), files.end());
@@ -96,7 +98,8 @@ int run(const TrackOptions& opt) {
       if (k.width != image.cols || k.height != image.rows)
         return fail_bad_input(path + ": image is " + std::to_string(image.cols) + "x" +
                               std::to_string(image.rows) + " but " + opt.intrinsics_path +
-                              " is for " + std::to_string(k.width) + "x" + std::to_string(k.height));
+                              " is for " + std::to_string(k.width) + "x" +
+                              std::to_string(k.height));
     } else {
       auto assumed = CameraIntrinsics::from_hfov(image.cols, image.rows, opt.hfov_deg);
       if (!assumed) return fail_bad_input("--hfov-deg: " + assumed.error().message);
@@ -127,10 +130,14 @@ int run(const TrackOptions& opt) {
                                       {"tilt_deg", pose->tilt_deg},
                                       {"tilt_ambiguous", pose->tilt_ambiguous}}
                                : json{{"error", pose.error().message}};
-      char line[160];
-      std::snprintf(line, sizeof line, " id %d range %.2f m (area method %.2f m)", d.id,
-                    pose ? pose->range_m : -1.0, area ? area->range_m : -1.0);
-      summary += line;
+      if (detections.size() < 4) {  // the first few on the one-line summary
+        char line[160];
+        std::snprintf(line, sizeof line, " id %d range %.2f m (area method %.2f m)", d.id,
+                      pose ? pose->range_m : -1.0, area ? area->range_m : -1.0);
+        summary += line;
+      } else if (detections.size() == 4) {
+        summary += " ...";
+      }
       detections.push_back(std::move(dj));
     }
     const double total_ms = total.elapsed_ms();
@@ -147,13 +154,14 @@ int run(const TrackOptions& opt) {
   if (opt.json_out.empty()) return kExitOk;
   const CameraIntrinsics& any = file_intrinsics ? *file_intrinsics : CameraIntrinsics{};
   json camera = file_intrinsics
-                    ? json{{"assumed", false},
-                           {"source", opt.intrinsics_path},
-                           {"fx", any.fx}, {"fy", any.fy}, {"cx", any.cx}, {"cy", any.cy},
+                    ? json{{"assumed", false},   {"source", opt.intrinsics_path},
+                           {"fx", any.fx},       {"fy", any.fy},
+                           {"cx", any.cx},       {"cy", any.cy},
                            {"width", any.width}, {"height", any.height}}
                     : json{{"assumed", true},
-                           {"model", "pinhole, principal point at the image centre, focal length "
-                                     "from the horizontal field of view"},
+                           {"model",
+                            "pinhole, principal point at the image centre, focal length "
+                            "from the horizontal field of view"},
                            {"hfov_deg", opt.hfov_deg}};
   const json out = {{"family", opt.family},
                     {"tag_id", opt.tag_id},
@@ -190,7 +198,8 @@ const RegisterCommand kRegister{
           ->excludes(hfov);
       sub.add_option("--decimate", opt->decimate, "quad_decimate (default 1 for stills)");
       sub.add_option("--threads", opt->threads, "Detector threads")->capture_default_str();
-      sub.add_option("--json", opt->json_out, "Write the results as JSON to OUT, or '-' for stdout");
+      sub.add_option("--json", opt->json_out,
+                     "Write the results as JSON to OUT, or '-' for stdout");
       return [opt] { return run(*opt); };
     }};
 

@@ -2,10 +2,10 @@
 // object created by name, for the detector and the tag renderer.
 #pragma once
 
+#include <apriltag/apriltag.h>
+
 #include <memory>
 #include <string>
-
-#include <apriltag/apriltag.h>
 
 #include "engine/common/expected.h"
 

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-
 #include <opencv2/core/types.hpp>
 
 namespace nadir {

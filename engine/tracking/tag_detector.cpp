@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "engine/tracking/apriltag_family_handle.h"
@@ -90,11 +89,10 @@ Expected<std::vector<TagDetection>> TagDetector::detect(const cv::Mat& image) {
   return detect(image, cv::Rect(0, 0, image.cols, image.rows));
 }
 
-Expected<std::vector<TagDetection>> TagDetector::detect(const cv::Mat& image,
-                                                        const cv::Rect& roi) {
+Expected<std::vector<TagDetection>> TagDetector::detect(const cv::Mat& image, const cv::Rect& roi) {
   if (image.empty()) return Error{"tag detector: empty image"};
-  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 &&
-                                 image.channels() != 4))
+  if (image.depth() != CV_8U ||
+      (image.channels() != 1 && image.channels() != 3 && image.channels() != 4))
     return Error{"tag detector: expected an 8-bit grey, BGR or BGRA image, got type " +
                  std::to_string(image.type())};
   const cv::Rect region = roi & cv::Rect(0, 0, image.cols, image.rows);

@@ -3,24 +3,27 @@
 #pragma once
 
 #include <memory>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core/mat.hpp>
 
 #include "engine/common/expected.h"
 #include "engine/tracking/tag_detection.h"
 
 namespace nadir {
 
-// The default family is tagStandard41h12: rendered with blur and noise it
-// decodes down to a smaller printed tag than tag36h11 (measured by
-// tests/tracking/test_decode_threshold.cpp, see kMinDecodeDetectionEdgePx);
-// tag36h11 stays available for the existing tags (the shared real photos).
+// The default family is tag36h11, chosen by measurement
+// (tests/tracking/test_decode_threshold.cpp: rendered tags, blur sigma
+// 0.6 px, noise 3 grey levels, no decimation). tagStandard41h12 decodes at a
+// smaller detection edge (10 px against 12 px) but that edge is only 5 of its
+// 9 cells, against 8 of 10 for tag36h11: the whole printed tag must span 18 px
+// against 15 px, so for one printed size on the robot tag36h11 decodes ~20%
+// farther away. Under heavy blur (sigma >= 2 px) the ranking flips and only
+// tagStandard41h12 still decodes; pick it for shaky, slow-shutter cameras.
 struct TagDetectorParams {
   // AprilTag family name (tag_family_names()). tag16h5 has a very high
   // false-positive rate; use it only with a fixed tag_id.
-  std::string family = "tagStandard41h12";
+  std::string family = "tag36h11";
   // The robot's tag id; -1 reports every id of the family.
   int tag_id = -1;
   // Quads are searched on an image decimated by this factor (>= 1); decoding
@@ -57,7 +60,7 @@ struct TagDetectorParams {
 // Smallest edge between detection corners (pixels) at which the default
 // family decoded reliably in the rendered-tag experiment; the default of
 // `nadir-cli camera-sizing --min-px`.
-inline constexpr double kMinDecodeDetectionEdgePx = 10.0;
+inline constexpr double kMinDecodeDetectionEdgePx = 12.0;
 
 class TagDetector {
  public:

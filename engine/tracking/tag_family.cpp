@@ -41,7 +41,8 @@ const std::array<FamilyEntry, 9>& family_table() {
 
 std::string known_names() {
   std::string names;
-  for (const FamilyEntry& e : family_table()) names += (names.empty() ? "" : ", ") + std::string(e.name);
+  for (const FamilyEntry& e : family_table())
+    names += (names.empty() ? "" : ", ") + std::string(e.name);
   return names;
 }
 
@@ -53,7 +54,8 @@ Expected<FamilyHandle> create_family(const std::string& name) {
   for (const FamilyEntry& e : family_table()) {
     if (name != e.name) continue;
     FamilyHandle handle(e.create(), FamilyDeleter{e.destroy});
-    if (!handle) return Error{"tag family '" + name + "': the AprilTag library could not create it"};
+    if (!handle)
+      return Error{"tag family '" + name + "': the AprilTag library could not create it"};
     return handle;
   }
   return Error{"unknown tag family '" + name + "'; known: " + known_names()};

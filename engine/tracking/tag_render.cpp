@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/tracking/apriltag_family_handle.h"
@@ -26,7 +26,10 @@ Expected<cv::Mat> tag_bitmap(const std::string& family_name, int id) {
   cv::Mat bitmap(im->height, im->width, CV_8UC1);
   for (int r = 0; r < im->height; ++r)
     std::copy_n(im->buf + r * im->stride, im->width, bitmap.ptr<uint8_t>(r));
-  image_u8_destroy(im);
+  // image_u8_destroy is not exported by Debian's libapriltag3; it is exactly
+  // these two frees (image_u8_create callocs the struct and the buffer).
+  std::free(im->buf);
+  std::free(im);
   return bitmap;
 }
 

@@ -2,9 +2,8 @@
 // frames, the detection-threshold experiment, benchmarks and the simulator.
 #pragma once
 
-#include <string>
-
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 #include "engine/common/expected.h"
 #include "engine/tracking/tag_detection.h"
