@@ -133,10 +133,7 @@ void Mission::enter(MissionState state) {
       break;
     }
     case MissionState::ChooseSite: on_captures_complete(); break;
-    case MissionState::Lower:
-      lower_timed_out_ = false;
-      devices_.vehicle->command_lower(true);
-      break;
+    case MissionState::Lower: start_lowering(); break;
     case MissionState::Track:
       last_detection_s_ = now_s();
       robot_cell_ = -1;
@@ -390,7 +387,27 @@ void Mission::choose_recommended_site() {
   }
 }
 
+// First over the site, then down: the robot lands where the operator chose.
+void Mission::start_lowering() {
+  lower_timed_out_ = false;
+  over_site_ = false;
+  site_world_ = cell_world_position(*model_.site_capture(), model_.site.row, model_.site.col);
+  const VehiclePoseRecord& p = model_.vehicle.pose;
+  devices_.vehicle->command_centering(site_world_.y_m - p.y_m, site_world_.x_m - p.x_m);
+  char text[120];
+  std::snprintf(text, sizeof text, "Moving %.2f m to hover over the site",
+                std::hypot(site_world_.x_m - p.x_m, site_world_.y_m - p.y_m));
+  record(EventKind::Note, text);
+}
+
 void Mission::update_lower() {
+  const VehiclePoseRecord& p = model_.vehicle.pose;
+  if (!over_site_ &&
+      std::hypot(site_world_.x_m - p.x_m, site_world_.y_m - p.y_m) <= config_.site_tolerance_m) {
+    over_site_ = true;
+    devices_.vehicle->command_lower(true);
+    record(EventKind::Note, "Over the site; paying out the tether");
+  }
   if (model_.vehicle.robot_on_ground) {
     devices_.vehicle->command_lower(false);
     char text[120];
@@ -442,6 +459,7 @@ void Mission::record_track_sample(const TrackObservation& obs) {
   s.east_m = obs.east_m;
   if (obs.detected) {
     last_detection_s_ = s.t_s;
+    track_lost_ = false;
     const CaptureOutcome* c = model_.site_capture();
     const RobotCell cell = locate_robot_cell(*c, model_.vehicle.pose, obs.north_m, obs.east_m);
     s.cell_row = cell.row;
@@ -453,9 +471,12 @@ void Mission::record_track_sample(const TrackObservation& obs) {
       if (!warning.empty())
         raise_alarm("unsafe-move:" + std::to_string(index), AlarmSeverity::Warning, warning);
     }
-  } else if (s.t_s - last_detection_s_ > config_.track_lost_after_s) {
-    raise_alarm("track-lost", AlarmSeverity::Caution, "Robot track lost: no marker for " +
-                                                          std::to_string(int(s.t_s - last_detection_s_)) + " s");
+  } else if (!track_lost_ && s.t_s - last_detection_s_ > config_.track_lost_after_s) {
+    track_lost_ = true;  // raised once per loss; a new loss counts as a repeat
+    char text[100];
+    std::snprintf(text, sizeof text, "Robot track lost: no marker for %.1f s",
+                  s.t_s - last_detection_s_);
+    raise_alarm("track-lost", AlarmSeverity::Caution, text);
   }
   store_.record_track_sample(mission_id_, s);
   model_.track.push_back(s);

@@ -14,6 +14,7 @@
 #include "mission/mission_config.h"
 #include "mission/mission_model.h"
 #include "mission/mission_store.h"
+#include "mission/robot_cell.h"
 
 namespace nadir {
 
@@ -75,6 +76,7 @@ class Mission {
   void start_capture(int index);
   void collect_capture();
   void update_rotate();
+  void start_lowering();
   void update_lower();
   void update_track();
   void collect_track();
@@ -97,6 +99,9 @@ class Mission {
   double yaw_within_since_s_ = -1;
   bool yaw_timed_out_ = false;
   bool lower_timed_out_ = false;
+  bool over_site_ = false;  // Lower: the UAV has moved over the chosen site
+  WorldPoint site_world_;
+  bool track_lost_ = false;
   bool capture_failed_ = false;
   double last_track_request_s_ = -1e9;
   double last_detection_s_ = 0;

@@ -5,26 +5,45 @@
 #include <numbers>
 
 namespace nadir {
+namespace {
+
+// The capture's reference camera: its position (east, north) and its image
+// axes on the ground (camera x = the vehicle's right, camera y = its tail).
+struct CaptureFrame {
+  double cam_e, cam_n, right_e, right_n, fwd_e, fwd_n;
+};
+
+CaptureFrame capture_frame(const CaptureOutcome& capture) {
+  const VehiclePoseRecord& at = capture.capture.pose;
+  const double yaw = at.yaw_deg * std::numbers::pi / 180.0;
+  CaptureFrame f{0, 0, std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw)};
+  f.cam_e = at.x_m + capture.capture.reference_camera_right_m * f.right_e;
+  f.cam_n = at.y_m + capture.capture.reference_camera_right_m * f.right_n;
+  return f;
+}
+
+}  // namespace
+
+WorldPoint cell_world_position(const CaptureOutcome& capture, int row, int col) {
+  const CaptureFrame f = capture_frame(capture);
+  const CellPlane& cell = capture.analysis.grid.at(row, col);
+  return {f.cam_e + cell.centroid_x_m * f.right_e - cell.centroid_y_m * f.fwd_e,
+          f.cam_n + cell.centroid_x_m * f.right_n - cell.centroid_y_m * f.fwd_n};
+}
 
 RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseRecord& uav_now,
                             double north_m, double east_m) {
-  const VehiclePoseRecord& at = capture.capture.pose;
-  const double yaw = at.yaw_deg * std::numbers::pi / 180.0;
-  const double right_e = std::cos(yaw), right_n = -std::sin(yaw);
-  const double fwd_e = std::sin(yaw), fwd_n = std::cos(yaw);
-  // Reference camera position at capture time (x east, y north).
-  const double cam_e = at.x_m + capture.capture.reference_camera_right_m * right_e;
-  const double cam_n = at.y_m + capture.capture.reference_camera_right_m * right_n;
-  const double de = uav_now.x_m + east_m - cam_e, dn = uav_now.y_m + north_m - cam_n;
+  const CaptureFrame f = capture_frame(capture);
+  const double de = uav_now.x_m + east_m - f.cam_e, dn = uav_now.y_m + north_m - f.cam_n;
   RobotCell cell;
-  cell.x_m = de * right_e + dn * right_n;
-  cell.y_m = -(de * fwd_e + dn * fwd_n);
+  cell.x_m = de * f.right_e + dn * f.right_n;
+  cell.y_m = -(de * f.fwd_e + dn * f.fwd_n);
   const PlaneGrid& grid = capture.analysis.grid;
   double best = 1e30;
   for (const CellPlane& c : grid.cells) {
     if (!c.valid) continue;
-    const bool inside =
-        cell.x_m >= c.x_min_m && cell.x_m <= c.x_max_m && cell.y_m >= c.y_min_m && cell.y_m <= c.y_max_m;
+    const bool inside = cell.x_m >= c.x_min_m && cell.x_m <= c.x_max_m && cell.y_m >= c.y_min_m &&
+                        cell.y_m <= c.y_max_m;
     const double d = std::hypot(cell.x_m - c.centroid_x_m, cell.y_m - c.centroid_y_m);
     const double reach = std::hypot(c.x_max_m - c.x_min_m, c.y_max_m - c.y_min_m);
     if ((inside || d < reach) && d < best) {

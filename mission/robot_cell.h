@@ -19,6 +19,13 @@ struct RobotCell {
 RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseRecord& uav_now,
                             double north_m, double east_m);
 
+// World position (east x_m, north y_m) of a cell's centre seen in `capture`:
+// where the UAV must hover to lower the robot onto it.
+struct WorldPoint {
+  double x_m = 0, y_m = 0;
+};
+WorldPoint cell_world_position(const CaptureOutcome& capture, int row, int col);
+
 // "" when every move from the cell is safe; otherwise one sentence naming
 // each unsafe direction and why (drop-off, unacceptable terrain, edge).
 std::string unsafe_moves_text(const SiteAnalysis& analysis, int row, int col);

@@ -23,9 +23,12 @@ class FakeVehicle : public Vehicle {
   VehicleState state() const override { return state_; }
   void command_yaw(double yaw_deg) override { state_.commanded_yaw_deg = yaw_deg; }
   void command_lower(bool lower) override { lowering_ = lower; }
+  // Moves there at once: the tests are about the mission, not flight.
   void command_centering(double north_m, double east_m) override {
     last_centering_north_m = north_m;
     last_centering_east_m = east_m;
+    state_.pose.x_m += east_m;
+    state_.pose.y_m += north_m;
   }
   void step(double dt_s) override {
     if (!yaw_stuck) {

@@ -1,0 +1,224 @@
+// nadir-cli mission: a whole simulated mission, headless. With --auto a
+// scripted operator plays; otherwise the operator answers on the terminal.
+// The simulated clock is stepped by hand, so a run is deterministic and
+// takes only as long as its rendering and analysis.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/analysis_io.h"
+#include "app/cli/archive_path.h"
+#include "app/cli/command_registry.h"
+#include "db/sqlite_mission_store.h"
+#include "mission/auto_operator.h"
+#include "mission/sim/sim_devices.h"
+#include "mission/step_guidance.h"
+
+namespace nadir::cli {
+namespace {
+
+struct MissionOptions {
+  bool sim = false;
+  bool automatic = false;
+  std::string scene = "mission_default";
+  std::uint64_t seed = 1;
+  std::string db;
+  std::string json_out;
+  std::string operator_name = "operator";
+  double max_time_s = 900;
+};
+
+constexpr double kTickS = 0.1;
+
+void print_event(const MissionEvent& e) {
+  const char* tag = e.kind == EventKind::Alarm         ? "ALARM "
+                    : e.kind == EventKind::Acknowledge ? "ack   "
+                    : e.kind == EventKind::Override    ? "OVERRIDE "
+                    : e.kind == EventKind::Decision    ? "op    "
+                                                       : "      ";
+  std::fprintf(stderr, "[%7.1f s] %-10s %s%s\n", e.t_s, e.state.c_str(), tag, e.text.c_str());
+}
+
+void print_guidance(const MissionModel& m) {
+  const StepGuidance g = step_guidance(m);
+  std::fprintf(stderr, "  >> %s: %s\n", g.title.c_str(), g.instruction.c_str());
+  for (const std::string& b : g.blocking) std::fprintf(stderr, "     blocked: %s\n", b.c_str());
+  if (!g.next.empty()) std::fprintf(stderr, "     next: %s\n", g.next.c_str());
+}
+
+// The terminal operator: one command a line. Returns false when input ended.
+bool ask_operator(Mission& mission, SimDevices& sim) {
+  const MissionModel& m = mission.model();
+  const StepGuidance g = step_guidance(m);
+  std::fprintf(stderr, "  [Enter] %s | ack | cell R C | override REASON | drive F T | wait S | "
+               "abort REASON | help\n> ",
+               g.primary_label.empty() ? "wait" : g.primary_label.c_str());
+  std::string line;
+  if (!std::getline(std::cin, line)) return false;
+  std::istringstream in(line);
+  std::string command;
+  in >> command;
+  std::string rest;
+  std::getline(in >> std::ws, rest);
+  if (command.empty()) {
+    if (!mission.confirm()) mission.update();
+  } else if (command == "ack") {
+    mission.acknowledge_all();
+  } else if (command == "cell") {
+    int r = -1, c = -1;
+    std::istringstream(rest) >> r >> c;
+    if (!mission.choose_cell(r, c)) std::fprintf(stderr, "  cannot choose cell %d %d now\n", r, c);
+  } else if (command == "override") {
+    if (!mission.override_site(rest)) std::fprintf(stderr, "  override needs a reason and a site\n");
+  } else if (command == "abort") {
+    mission.abort(rest.empty() ? "operator abort" : rest);
+  } else if (command == "drive") {
+    double f = 0, t = 0;
+    std::istringstream(rest) >> f >> t;
+    sim.drive_robot(f, t);
+  } else if (command != "wait") {
+    std::fprintf(stderr, "  commands: Enter = primary action; ack; cell R C; override REASON; "
+                 "drive FORWARD_M_S TURN_DEG_S; wait SECONDS; abort REASON\n");
+  }
+  return true;
+}
+
+nlohmann::json summary_json(const Mission& mission, const std::string& archive) {
+  const MissionModel& m = mission.model();
+  nlohmann::json cables = nlohmann::json::array();
+  for (int i = 1; i <= 2; ++i)
+    cables.push_back(m.capture(i) ? int(m.capture(i)->analysis.cables.cables.size()) : 0);
+  int hidden = 0, warnings = 0, detected = 0;
+  double range_sum = 0, max_offset = 0;
+  for (const Alarm& a : m.alarms.all()) {
+    hidden += a.key.rfind("hidden-cable", 0) == 0;
+    warnings += 1;
+  }
+  for (const TrackSampleRecord& s : m.track) {
+    if (!s.detected) continue;
+    ++detected;
+    range_sum += s.range_m;
+    max_offset = std::max(max_offset, std::hypot(s.north_m, s.east_m));
+  }
+  const bool completed = m.state == MissionState::Done;
+  return {{"outcome", completed ? "completed" : "aborted"},
+          {"mission_id", mission.mission_id()},
+          {"archive", archive},
+          {"duration_s", m.t_s},
+          {"site", m.site.row >= 0 ? nlohmann::json{{"row", m.site.row}, {"col", m.site.col},
+                                                     {"clearance_m", m.site.clearance_m},
+                                                     {"recommended", m.site.recommended}}
+                                   : nlohmann::json(nullptr)},
+          {"cables_per_view", cables},
+          {"measured_rotation_deg", m.measured_rotation_deg},
+          {"hidden_cable_warnings", hidden},
+          {"alarms", warnings},
+          {"track",
+           {{"samples", m.track.size()},
+            {"detected", detected},
+            {"detection_rate", m.track.empty() ? 0.0 : double(detected) / double(m.track.size())},
+            {"mean_range_m", detected ? range_sum / detected : 0.0},
+            {"max_offset_m", max_offset}}}};
+}
+
+void print_summary(const nlohmann::json& s) {
+  std::fprintf(stderr, "\nMission %s (id %lld, %.1f s of mission time)\n",
+               s["outcome"].get<std::string>().c_str(), (long long)s["mission_id"].get<std::int64_t>(),
+               s["duration_s"].get<double>());
+  if (!s["site"].is_null())
+    std::fprintf(stderr, "  site: cell (%d, %d), clearance %.2f m%s\n", s["site"]["row"].get<int>(),
+                 s["site"]["col"].get<int>(), s["site"]["clearance_m"].get<double>(),
+                 s["site"]["recommended"].get<bool>() ? " (recommended)" : "");
+  std::fprintf(stderr, "  cables: %d in view 1, %d in view 2 (measured image rotation %.1f deg); "
+               "%d hidden-cable warning(s)\n",
+               s["cables_per_view"][0].get<int>(), s["cables_per_view"][1].get<int>(),
+               s["measured_rotation_deg"].get<double>(), s["hidden_cable_warnings"].get<int>());
+  const auto& t = s["track"];
+  std::fprintf(stderr, "  track: %zu samples, %.0f %% detected, mean range %.2f m, max offset %.2f m\n",
+               t["samples"].get<std::size_t>(), 100 * t["detection_rate"].get<double>(),
+               t["mean_range_m"].get<double>(), t["max_offset_m"].get<double>());
+  std::fprintf(stderr, "  archive: %s\n", s["archive"].get<std::string>().c_str());
+}
+
+int run_mission(const MissionOptions& o) {
+  if (!o.sim)
+    return fail_bad_input("mission: only simulated missions run headless; pass --sim "
+                          "(real devices are driven from the console: nadir --help)");
+  auto sim = SimDevices::create({o.scene, o.seed, false});
+  if (!sim) return fail_bad_input(sim.error().message);
+  const std::string archive = o.db.empty() ? default_archive_path() : o.db;
+  if (Status s = ensure_parent_directory(archive); !s) return fail_bad_input(s.error().message);
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) return fail_bad_input(store.error().message);
+
+  ManualClock clock;
+  MissionConfig config;
+  config.operator_name = o.operator_name;
+  if (o.automatic) config.control_period_s = 0.5;  // fewer rendered frames, same decisions
+  Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
+  MissionInfo info;
+  info.name = "sim " + o.scene + " seed " + std::to_string(o.seed);
+  info.operator_name = o.operator_name;
+  info.scene = o.scene;
+  info.seed = o.seed;
+  info.config_json = nlohmann::json{{"analysis", analysis_params_to_json(config.analysis)},
+                                    {"rotation_deg", config.rotation_deg},
+                                    {"scene", nlohmann::json::parse((*sim)->scene_json())}}
+                         .dump();
+  if (Status s = mission.open(info); !s) return fail_bad_input(s.error().message);
+
+  SimDevices* devices = sim->get();
+  AutoOperator auto_operator(mission, [devices](double f, double t) { devices->drive_robot(f, t); });
+  std::size_t printed = 0;
+  MissionState shown = MissionState::Aborted;
+  while (!is_terminal(mission.model().state)) {
+    for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
+    if (mission.model().state != shown) {
+      shown = mission.model().state;
+      print_guidance(mission.model());
+    }
+    if (mission.model().t_s > o.max_time_s) {
+      mission.abort("time limit of " + std::to_string(int(o.max_time_s)) + " s reached");
+      break;
+    }
+    if (o.automatic) {
+      auto_operator.act();
+    } else {
+      const StepGuidance g = step_guidance(mission.model());
+      const bool operator_turn = g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
+      if (operator_turn && !ask_operator(mission, **sim)) mission.abort("operator input closed");
+    }
+    clock.advance(kTickS);
+    mission.update();
+  }
+  for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
+  if (Status s = (*store)->flush(); !s) std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
+  const nlohmann::json summary = summary_json(mission, archive);
+  print_summary(summary);
+  if (!o.json_out.empty())
+    if (Status s = write_json(o.json_out, summary); !s) return fail_bad_input(s.error().message);
+  return mission.model().state == MissionState::Done ? kExitOk : kExitInternal;
+}
+
+const RegisterCommand kMission{
+    "mission", "Run a whole mission headless on the simulator",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<MissionOptions>();
+      sub.add_flag("--sim", o->sim, "use the built-in simulator (required headless)");
+      sub.add_option("--scene", o->scene, "scene name in assets/scenes or a JSON file")
+          ->capture_default_str();
+      sub.add_option("--seed", o->seed, "simulator seed")->capture_default_str();
+      sub.add_option("--db", o->db, "mission archive (default: " + default_archive_path() + ")");
+      sub.add_flag("--auto", o->automatic, "a scripted operator plays the mission");
+      sub.add_option("--operator", o->operator_name, "operator name")->capture_default_str();
+      sub.add_option("--json", o->json_out, "write the summary as JSON to a file, or - for stdout");
+      sub.add_option("--max-time-s", o->max_time_s, "abort after this much mission time")
+          ->capture_default_str();
+      return [o] { return run_mission(*o); };
+    }};
+
+}  // namespace
+}  // namespace nadir::cli

@@ -1,0 +1,35 @@
+// The archive's schema: its version, how a new file gets it, how an older
+// file is migrated forward, and how a reader recognises a Nadir archive.
+// Internal to db/ (takes a SqliteConnection).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "db/sqlite_connection.h"
+#include "engine/common/expected.h"
+
+namespace nadir {
+
+// PRAGMA user_version. History:
+//   1  missions, events, captures, analyses, track_samples (every record row
+//      carries the store's sequence number `seq`, unique across the archive)
+//   2  the hash chain: events.prev_hash, events.hash, missions.last_hash
+//      (the migration computes the chain for the events a v1 file holds)
+inline constexpr int kArchiveSchemaVersion = 2;
+
+// PRAGMA application_id: "NADR", so a foreign SQLite file is recognised.
+inline constexpr std::int32_t kArchiveApplicationId = 0x4E414452;
+
+// For the writer: an empty file gets the current schema (created as v1, then
+// migrated, so the migration path runs on every new archive); an older
+// archive is migrated step by step, each step one transaction. Refuses a
+// foreign database or a newer schema without touching the file.
+// `configure` runs once the file is known to be empty or a Nadir archive,
+// before anything is written (the journal mode is set there).
+Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure);
+
+// For a read-only reader: the file is a Nadir archive of the current version.
+Status check_archive_schema(SqliteConnection& db);
+
+}  // namespace nadir
