@@ -8,3 +8,4 @@ nadir_module(nadir_analysis engine/analysis nadir_terrain nadir_cables nlohmann_
 nadir_module(nadir_tracking engine/tracking nadir_common apriltag::apriltag opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs Eigen3::Eigen Threads::Threads)
 nadir_module(nadir_stereo  engine/stereo  nadir_cloud opencv_core opencv_imgproc opencv_calib3d)
 nadir_module(nadir_sim     engine/sim     nadir_cloud nadir_stereo nlohmann_json::nlohmann_json apriltag::apriltag opencv_core opencv_imgproc Eigen3::Eigen)
+nadir_module(nadir_experiments engine/experiments nadir_sim nadir_analysis)

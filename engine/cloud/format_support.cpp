@@ -1,8 +1,11 @@
 // Helpers shared by the thesis-PPM and PLY cloud readers and writers.
 #include "engine/cloud/format_support.h"
 
+#include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace nadir::cloud_io {
@@ -32,6 +35,62 @@ std::size_t count_tokens(std::string_view line) {
   std::size_t pos = 0, n = 0;
   while (!next_token(line, pos).empty()) ++n;
   return n;
+}
+
+namespace {
+
+// Powers of ten that are exact doubles.
+constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                  1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Clinger's fast path for "[-]digits[.digits]" (what our writers produce
+// for ordinary values): with the digits as an integer M <= 2^53 and at most
+// 22 of them after the point, M / 10^p is one correctly rounded division.
+// Returns nullptr when the text needs the general parser.
+const char* parse_simple_decimal(const char* s, const char* e, double& value) {
+  const char* p = s;
+  const bool negative = p < e && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction_digits = 0;
+  const char* const digits_start = p;
+  for (; p < e && unsigned(*p - '0') < 10; ++p, ++digits)
+    mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+  if (p < e && *p == '.') {
+    ++p;
+    for (; p < e && unsigned(*p - '0') < 10; ++p, ++digits, ++fraction_digits)
+      mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+  }
+  if (digits == 0 || digits > 19 || fraction_digits > 22 || mantissa > (1ull << 53) ||
+      p == digits_start)
+    return nullptr;
+  if (p < e && (*p == 'e' || *p == 'E')) return nullptr;  // exponent: general parser
+  const double magnitude = double(mantissa) / kExactPow10[fraction_digits];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+}  // namespace
+
+std::from_chars_result parse_float(const char* first, const char* last, float& value) {
+  double d = 0;
+  std::from_chars_result r{first, std::errc()};
+  r.ptr = parse_simple_decimal(first, last, d);
+  if (!r.ptr) r = std::from_chars(first, last, d);
+  if (r.ec == std::errc()) {
+    const double magnitude = std::fabs(d);
+    // A float keeps 24 of the double's 53 significand bits; narrowing rounds
+    // like the direct parse unless the 29 dropped bits are exactly one half.
+    const std::uint64_t dropped = std::bit_cast<std::uint64_t>(d) & ((1ull << 29) - 1);
+    if (d == 0 ||
+        (magnitude >= double(std::numeric_limits<float>::min()) &&
+         magnitude <= double(std::numeric_limits<float>::max()) && dropped != (1ull << 28))) {
+      value = float(d);
+      return r;
+    }
+  }
+  return std::from_chars(first, last, value);
 }
 
 bool parse_uint64(std::string_view token, std::uint64_t& value) {
@@ -132,11 +191,25 @@ RgbImage image_for_writing(const PointCloud& cloud) {
   return image_from_point_colours(cloud);
 }
 
+namespace {
+bool is_time_byte(char c) {
+  const unsigned char u = static_cast<unsigned char>(c);
+  return u > 0x20 && u != 0x7f;  // UTF-8 and other high bytes pass through
+}
+}  // namespace
+
+bool is_valid_time_token(std::string_view time) {
+  if (time.empty()) return false;
+  for (char c : time)
+    if (!is_time_byte(c)) return false;
+  return true;
+}
+
 std::string time_token_for_writing(std::string_view time) {
   if (time.empty()) return "0";
   std::string token(time);
   for (char& c : token)
-    if (is_blank(c) || c == '\n' || c == '\0') c = '_';
+    if (!is_time_byte(c)) c = '_';
   return token;
 }
 
@@ -147,9 +220,9 @@ Status check_cloud_for_writing(const PointCloud& cloud, std::string_view what) {
                  std::to_string(cloud.height) + " is outside the supported limits (at most " +
                  std::to_string(kMaxImageSidePx) + " a side, " + std::to_string(kMaxImagePixels) +
                  " pixels)"};
-  if (time_token_for_writing(cloud.time) != cloud.time && !cloud.time.empty())
+  if (!cloud.time.empty() && !is_valid_time_token(cloud.time))
     return Error{name + ": cloud time " + quote(cloud.time) +
-                 " is not a single token (no blanks or newlines allowed)"};
+                 " is not a single token (no blanks or control characters allowed)"};
   if (const auto problem = find_pixel_problem(cloud))
     return Error{name + ": " + describe_pixel_problem(cloud, *problem, "point")};
   return Ok{};

@@ -2,6 +2,7 @@
 // line and token scanning, pixel checks and the quoting used in messages.
 #pragma once
 
+#include <charconv>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -18,7 +19,9 @@ namespace nadir::cloud_io {
 inline constexpr int kMaxImageSidePx = 20000;
 inline constexpr std::uint64_t kMaxImagePixels = 100'000'000;
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 // Walks text line by line without copying; lines exclude the '\n' but keep
 // any '\r' (callers decide whether a '\r' matters).
@@ -27,7 +30,7 @@ class LineReader {
   explicit LineReader(std::string_view bytes, std::size_t start = 0) : bytes_(bytes), pos_(start) {}
   bool next(std::string_view& line);
   std::size_t line_number() const { return line_number_; }  // 1-based, of the last line read
-  std::size_t offset() const { return pos_; }                // first byte not yet read
+  std::size_t offset() const { return pos_; }               // first byte not yet read
   bool last_had_newline() const { return last_had_newline_; }
   bool at_end() const { return pos_ >= bytes_.size(); }
 
@@ -41,6 +44,12 @@ class LineReader {
 // The next blank-separated token of line from pos (empty at the end).
 std::string_view next_token(std::string_view line, std::size_t& pos);
 std::size_t count_tokens(std::string_view line);
+
+// std::from_chars for a float, but about twice as fast with GCC 12: parses
+// a double and narrows it, falling back to the float parse whenever
+// narrowing could round differently (the double is exactly halfway between
+// two floats, or outside the normal float range). Same results, same errors.
+std::from_chars_result parse_float(const char* first, const char* last, float& value);
 
 // Whole-token integer parse; false if the token is not entirely an integer
 // or does not fit.
@@ -69,7 +78,10 @@ RgbImage image_from_point_colours(const PointCloud& cloud);
 // cloud.image if it matches the cloud's size, otherwise the point colours.
 RgbImage image_for_writing(const PointCloud& cloud);
 
-// The time as one non-empty token for a file ("0" if empty; blanks -> '_').
+// A capture time as files carry it: one non-empty token without blanks or
+// control bytes, so that it reads back exactly.
+bool is_valid_time_token(std::string_view time);
+// The time as such a token for a file ("0" if empty; bad bytes -> '_').
 std::string time_token_for_writing(std::string_view time);
 
 // Checks everything a writer needs so that its output reads back: sizes in

@@ -74,7 +74,7 @@ bool Parser::parse_point(std::string_view line, CloudPoint& p, std::string& prob
     std::from_chars_result result;
     if (is_real) {
       float& v = reals[field < 3 ? field : 3];
-      result = std::from_chars(s, e, v);
+      result = cloud_io::parse_float(s, e, v);
       if (result.ec == std::errc() && !std::isfinite(v)) {
         problem = field_label(field) + " is not finite: " + quote(token_at(s, e));
         return false;
@@ -142,8 +142,10 @@ Expected<PointCloud> Parser::parse() {
     const std::string_view value = cloud_io::next_token(line, pos);
     const std::string_view extra = cloud_io::next_token(line, pos);
     if (key != "#time=" || value.empty() || !extra.empty())
-      return at_line(2, "expected '#time= <timestamp>' with one timestamp token, found " +
-                            quote(line));
+      return at_line(
+          2, "expected '#time= <timestamp>' with one timestamp token, found " + quote(line));
+    if (!cloud_io::is_valid_time_token(value))
+      return at_line(2, "timestamp " + quote(value) + " contains control characters");
     cloud.time = std::string(value);
   }
   std::uint64_t count = 0;
@@ -156,15 +158,15 @@ Expected<PointCloud> Parser::parse() {
     if (key != "#pointcount=" || value.empty() || !extra.empty())
       return at_line(3, "expected '#pointcount= <N>', found " + quote(line));
     if (!cloud_io::parse_uint64(value, count))
-      return at_line(3, "expected the point count as a non-negative integer, found " +
-                            quote(value));
+      return at_line(3,
+                     "expected the point count as a non-negative integer, found " + quote(value));
     if (count > cloud_io::kMaxImagePixels)
       return at_line(3, "point count " + std::to_string(count) + " exceeds the limit of " +
                             std::to_string(cloud_io::kMaxImagePixels));
     const std::size_t remaining = bytes_.size() - lines_.offset();
     if (count > remaining / kMinPointLineBytes)
-      return at_line(3, "point count " + std::to_string(count) +
-                            " cannot fit in the remaining " + std::to_string(remaining) +
+      return at_line(3, "point count " + std::to_string(count) + " cannot fit in the remaining " +
+                            std::to_string(remaining) +
                             " bytes of the file (a point line takes at least " +
                             std::to_string(kMinPointLineBytes) + ")");
   }
@@ -173,16 +175,15 @@ Expected<PointCloud> Parser::parse() {
   std::string problem;
   for (std::size_t k = 0; k < count; ++k) {
     if (!lines_.next(line))
-      return at_line(lines_.line_number() + 1,
-                     "expected point " + std::to_string(k + 1) + " of the " +
-                         std::to_string(count) + " declared in line 3, found end of file");
+      return at_line(lines_.line_number() + 1, "expected point " + std::to_string(k + 1) +
+                                                   " of the " + std::to_string(count) +
+                                                   " declared in line 3, found end of file");
     if (line.empty() || line[0] != '#')
-      return at_line(lines_.line_number(),
-                     "the file declares " + std::to_string(count) + " points in line 3 but has " +
-                         std::to_string(k) + " point lines; expected " + kPointLayout +
-                         ", found " + quote(line));
-    if (!parse_point(line, cloud.points[k], problem))
-      return at_line(lines_.line_number(), problem);
+      return at_line(lines_.line_number(), "the file declares " + std::to_string(count) +
+                                               " points in line 3 but has " + std::to_string(k) +
+                                               " point lines; expected " + kPointLayout +
+                                               ", found " + quote(line));
+    if (!parse_point(line, cloud.points[k], problem)) return at_line(lines_.line_number(), problem);
   }
 
   // "<width> <height>"
@@ -200,8 +201,7 @@ Expected<PointCloud> Parser::parse() {
     const std::string_view extra = cloud_io::next_token(line, pos);
     long long width = 0, height = 0;
     if (!cloud_io::parse_int(w, width) || !cloud_io::parse_int(h, height) || !extra.empty())
-      return at_line(size_line,
-                     "expected the image size '<width> <height>', found " + quote(line));
+      return at_line(size_line, "expected the image size '<width> <height>', found " + quote(line));
     if (width < 0 || height < 0 || width > cloud_io::kMaxImageSidePx ||
         height > cloud_io::kMaxImageSidePx ||
         std::uint64_t(width) * std::uint64_t(height) > cloud_io::kMaxImagePixels)
@@ -237,9 +237,8 @@ Expected<PointCloud> Parser::parse() {
                                         std::to_string(cloud.height) + " x 3), found " +
                                         std::to_string(remaining));
   if (remaining > image_bytes)
-    return at_offset(image_offset + image_bytes,
-                     std::to_string(remaining - image_bytes) +
-                         " bytes of trailing garbage after the image");
+    return at_offset(image_offset + image_bytes, std::to_string(remaining - image_bytes) +
+                                                     " bytes of trailing garbage after the image");
 
   if (const auto problem_pixel = cloud_io::find_pixel_problem(cloud))
     return at_line(4 + problem_pixel->index,

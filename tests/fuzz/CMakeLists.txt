@@ -1,0 +1,28 @@
+# libFuzzer targets for the cloud file readers (only with -DNADIR_FUZZ=ON and
+# clang). dev.sh finds the targets by the add_nadir_fuzzer lines below and
+# runs build-fuzz/fuzz/<target> on a copy of tests/fuzz/seeds/<target>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "NADIR_FUZZ needs clang: configure with CC=clang CXX=clang++")
+endif()
+
+# The readers are compiled again with coverage instrumentation and sanitizers
+# (linking the plain nadir_cloud would fuzz blind).
+set(NADIR_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+file(GLOB nadir_fuzz_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/engine/cloud/*.cpp ${PROJECT_SOURCE_DIR}/engine/common/*.cpp)
+add_library(nadir_cloud_fuzzing STATIC ${nadir_fuzz_sources})
+target_compile_options(nadir_cloud_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${NADIR_FUZZ_FLAGS})
+
+# add_nadir_fuzzer(NAME SOURCE) builds one libFuzzer executable into
+# ${CMAKE_BINARY_DIR}/fuzz.
+function(add_nadir_fuzzer name source)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${NADIR_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer ${NADIR_FUZZ_FLAGS})
+  target_link_libraries(${name} PRIVATE nadir_cloud_fuzzing)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endfunction()
+
+add_nadir_fuzzer(fuzz_thesis_reader fuzz_thesis_reader.cpp)
+add_nadir_fuzzer(fuzz_ply_reader fuzz_ply_reader.cpp)
