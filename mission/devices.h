@@ -56,6 +56,8 @@ struct TrackObservation {
   double offset_x_m = 0, offset_y_m = 0;  // camera frame (x right, y down)
   double north_m = 0, east_m = 0;         // level, north-aligned, from the UAV
   double latency_ms = 0;
+  // The centering correction for the UAV (deadband, low-pass, rate limit).
+  double command_north_m = 0, command_east_m = 0;
   cv::Mat frame_bgr;  // the frame, for the console (may be empty)
 };
 

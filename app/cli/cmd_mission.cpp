@@ -12,6 +12,8 @@
 #include "app/cli/analysis_io.h"
 #include "app/cli/archive_path.h"
 #include "app/cli/command_registry.h"
+#include "db/archive_reader.h"
+#include "db/replay_timeline.h"
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
 #include "mission/sim/sim_devices.h"
@@ -29,6 +31,9 @@ struct MissionOptions {
   std::string json_out;
   std::string operator_name = "operator";
   double max_time_s = 900;
+  std::int64_t resume_id = 0;  // continue this mission after a crash
+  std::int64_t close_id = 0;   // end this mission as "interrupted"
+  CLI::Option* operator_option = nullptr;
 };
 
 constexpr double kTickS = 0.1;
@@ -143,10 +148,19 @@ void print_summary(const nlohmann::json& s) {
   std::fprintf(stderr, "  archive: %s\n", s["archive"].get<std::string>().c_str());
 }
 
+int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
+                  const MissionOptions& o, const std::string& archive);
+int resume_mission(const MissionOptions& o);
+int close_interrupted(const MissionOptions& o);
+
 int run_mission(const MissionOptions& o) {
+  if (o.resume_id != 0 && o.close_id != 0)
+    return fail_bad_input("mission: --resume and --close-interrupted exclude each other");
+  if (o.close_id != 0) return close_interrupted(o);
   if (!o.sim)
     return fail_bad_input("mission: only simulated missions run headless; pass --sim "
                           "(real devices are driven from the console: nadir --help)");
+  if (o.resume_id != 0) return resume_mission(o);
   auto sim = SimDevices::create({o.scene, o.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
@@ -170,7 +184,13 @@ int run_mission(const MissionOptions& o) {
                          .dump();
   if (Status s = mission.open(info); !s) return fail_bad_input(s.error().message);
 
-  SimDevices* devices = sim->get();
+  return drive_mission(mission, **sim, clock, **store, o, archive);
+}
+
+// Runs an opened (or resumed) mission to its end, printing each step.
+int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
+                  const MissionOptions& o, const std::string& archive) {
+  SimDevices* devices = &sim;
   AutoOperator auto_operator(mission, [devices](double f, double t) { devices->drive_robot(f, t); });
   std::size_t printed = 0;
   MissionState shown = MissionState::Aborted;
@@ -189,18 +209,127 @@ int run_mission(const MissionOptions& o) {
     } else {
       const StepGuidance g = step_guidance(mission.model());
       const bool operator_turn = g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
-      if (operator_turn && !ask_operator(mission, **sim)) mission.abort("operator input closed");
+      if (operator_turn && !ask_operator(mission, sim)) mission.abort("operator input closed");
     }
     clock.advance(kTickS);
     mission.update();
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
-  if (Status s = (*store)->flush(); !s) std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
+  if (Status s = store.flush(); !s) std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
   const nlohmann::json summary = summary_json(mission, archive);
   print_summary(summary);
   if (!o.json_out.empty())
     if (Status s = write_json(o.json_out, summary); !s) return fail_bad_input(s.error().message);
   return mission.model().state == MissionState::Done ? kExitOk : kExitInternal;
+}
+
+// A mission the archive still has as in progress, or why it cannot continue.
+Expected<ArchivedMission> load_open_mission(const std::string& archive, std::int64_t id,
+                                            bool with_blobs) {
+  auto reader = ArchiveReader::open(archive);
+  if (!reader) return reader.error();
+  auto mission = reader->load_mission(id, with_blobs);
+  if (!mission) return mission.error();
+  if (mission->outcome != "in progress")
+    return Error{"mission " + std::to_string(id) + " in " + archive + " has already ended (" +
+                 mission->outcome + "); only a mission in progress can be resumed or closed"};
+  return mission;
+}
+
+MissionConfig config_of(const ArchivedMission& m, const MissionOptions& o) {
+  MissionConfig config;
+  config.operator_name = o.operator_option && o.operator_option->count() > 0
+                             ? o.operator_name
+                             : m.info.operator_name;
+  if (o.automatic) config.control_period_s = 0.5;  // as the original run
+  const auto json = nlohmann::json::parse(m.info.config_json, nullptr, false);
+  if (json.is_object()) {
+    if (json.contains("analysis"))
+      if (auto params = analysis_params_from_json(json["analysis"], "mission config"))
+        config.analysis = *params;
+    if (json.contains("rotation_deg") && json["rotation_deg"].is_number())
+      config.rotation_deg = json["rotation_deg"].get<double>();
+  }
+  return config;
+}
+
+// A restarted simulator starts at its initial yaw; a real UAV would still be
+// where the mission left it. Past the rotation, turn it back there first.
+void restore_vehicle_yaw(SimDevices& sim, const MissionModel& m, const MissionConfig& config) {
+  if (m.state == MissionState::Idle || m.state == MissionState::Capture1 ||
+      m.state == MissionState::Rotate || is_terminal(m.state))
+    return;
+  const double yaw_deg =
+      m.capture(2) ? m.capture(2)->capture.pose.yaw_deg : m.rotation_target_yaw_deg;
+  Vehicle* vehicle = sim.devices().vehicle;
+  vehicle->command_yaw(yaw_deg);
+  for (double t = 0; t < 120; t += kTickS) {
+    const double error = std::remainder(vehicle->state().pose.yaw_deg - yaw_deg, 360.0);
+    if (std::abs(error) <= 0.5 * config.yaw_tolerance_deg) break;
+    vehicle->step(kTickS);
+  }
+}
+
+int resume_mission(const MissionOptions& o) {
+  const std::string archive = o.db.empty() ? default_archive_path() : o.db;
+  auto recorded = load_open_mission(archive, o.resume_id, /*with_blobs=*/true);
+  if (!recorded) return fail_bad_input(recorded.error().message);
+  const MissionConfig config = config_of(*recorded, o);
+  const std::string scene = recorded->info.scene;
+  const std::uint64_t seed = recorded->info.seed;
+  const ReplayTimeline timeline(std::move(recorded).value());
+  MissionModel restored = timeline.model_at(timeline.duration_s());
+  for (const std::string& d : timeline.discrepancies())
+    std::fprintf(stderr, "nadir-cli: resume: %s\n", d.c_str());
+
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) return fail_bad_input(store.error().message);
+  if (is_terminal(restored.state)) {
+    // The recorder died between the last transition and closing the mission.
+    const std::string outcome = restored.state == MissionState::Done ? "completed" : "aborted";
+    if (Status s = (*store)->end_mission(o.resume_id, outcome, wall_time_utc_now()); !s)
+      return fail_bad_input(s.error().message);
+    std::fprintf(stderr, "Mission %lld had reached %s; closed as %s\n", (long long)o.resume_id,
+                 mission_state_name(restored.state), outcome.c_str());
+    return restored.state == MissionState::Done ? kExitOk : kExitInternal;
+  }
+
+  auto sim = SimDevices::create({scene, seed, false});
+  if (!sim) return fail_bad_input(sim.error().message);
+  restore_vehicle_yaw(**sim, restored, config);
+  ManualClock clock;
+  Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
+  std::fprintf(stderr, "Resuming mission %lld in %s at %.1f s\n", (long long)o.resume_id,
+               mission_state_name(restored.state), restored.t_s);
+  if (Status s = mission.resume(o.resume_id, std::move(restored)); !s)
+    return fail_bad_input(s.error().message);
+  return drive_mission(mission, **sim, clock, **store, o, archive);
+}
+
+// An explicit operator decision: the mission will not be continued.
+int close_interrupted(const MissionOptions& o) {
+  const std::string archive = o.db.empty() ? default_archive_path() : o.db;
+  auto recorded = load_open_mission(archive, o.close_id, /*with_blobs=*/false);
+  if (!recorded) return fail_bad_input(recorded.error().message);
+  const ReplayTimeline timeline(*recorded);
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) return fail_bad_input(store.error().message);
+  const std::string who = o.operator_option && o.operator_option->count() > 0
+                              ? o.operator_name
+                              : recorded->info.operator_name;
+  MissionEvent e;
+  e.t_s = timeline.duration_s();
+  e.wall_time_utc = wall_time_utc_now();
+  e.kind = EventKind::Decision;
+  e.state = recorded->last_state.empty() ? "Idle" : recorded->last_state;
+  e.text = who + " closed the interrupted mission without resuming it";
+  e.data_json = nlohmann::json{{"outcome", "interrupted"}, {"by", who}}.dump();
+  (*store)->record_event(o.close_id, e);
+  if (Status s = (*store)->end_mission(o.close_id, "interrupted", e.wall_time_utc); !s)
+    return fail_bad_input(s.error().message);
+  std::fprintf(stderr, "Mission %lld closed as interrupted (last state %s)\n",
+               (long long)o.close_id, e.state.c_str());
+  return kExitOk;
 }
 
 const RegisterCommand kMission{
@@ -213,10 +342,16 @@ const RegisterCommand kMission{
       sub.add_option("--seed", o->seed, "simulator seed")->capture_default_str();
       sub.add_option("--db", o->db, "mission archive (default: " + default_archive_path() + ")");
       sub.add_flag("--auto", o->automatic, "a scripted operator plays the mission");
-      sub.add_option("--operator", o->operator_name, "operator name")->capture_default_str();
+      o->operator_option =
+          sub.add_option("--operator", o->operator_name, "operator name")->capture_default_str();
       sub.add_option("--json", o->json_out, "write the summary as JSON to a file, or - for stdout");
       sub.add_option("--max-time-s", o->max_time_s, "abort after this much mission time")
           ->capture_default_str();
+      sub.add_option("--resume", o->resume_id,
+                     "continue mission ID of --db, recorded as in progress (after a crash), "
+                     "from its last state");
+      sub.add_option("--close-interrupted", o->close_id,
+                     "end mission ID of --db, recorded as in progress, as \"interrupted\"");
       return [o] { return run_mission(*o); };
     }};
 

@@ -40,15 +40,18 @@ json pose_json(const sim::CameraPose& p) {
 }
 
 json pinhole_json(const sim::Pinhole& c) {
-  return {{"width_px", c.width_px}, {"height_px", c.height_px}, {"f_px", c.f_px},
-          {"cx_px", c.cx_px},       {"cy_px", c.cy_px}};
+  return {{"width_px", c.width_px},
+          {"height_px", c.height_px},
+          {"f_px", c.f_px},
+          {"cx_px", c.cx_px},
+          {"cy_px", c.cy_px}};
 }
 
 Status write_png(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> bytes;
   if (!cv::imencode(".png", image, bytes)) return Error{path + ": PNG encoding failed"};
-  return write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                                      bytes.size()));
+  return write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 int run(const SimCaptureOptions& opt) {
@@ -103,9 +106,10 @@ int run(const SimCaptureOptions& opt) {
   cloud->time = "sim-seed-" + std::to_string(s.seed) + "-t" + std::to_string(world->uav.time_s());
 
   const std::string dir = opt.out_dir + "/";
-  for (const auto& [name, image] : {std::pair<std::string, const cv::Mat*>{"left.png", &stereo.left},
-                                    {"right.png", &stereo.right},
-                                    {"nadir.png", &nadir.image}})
+  for (const auto& [name, image] :
+       {std::pair<std::string, const cv::Mat*>{"left.png", &stereo.left},
+        {"right.png", &stereo.right},
+        {"nadir.png", &nadir.image}})
     if (Status st = write_png(dir + name, *image); !st) return fail_bad_input(st.error().message);
   for (const char* name : {"cloud.ppm", "cloud.ply"})
     if (Status st = save_cloud(dir + name, *cloud); !st) return fail_bad_input(st.error().message);
@@ -127,11 +131,11 @@ int run(const SimCaptureOptions& opt) {
        "world X east, Y north, Z up; camera x right, y down, z forward; world_from_camera "
        "columns are the camera axes in world; orientation_deg from +column towards +row in "
        "[0,180)"}};
-  const sim::RayHit centre = sim::cast_ray(
-      *world, stereo.left_pose.position_m,
-      (stereo.left_pose.world_from_camera * stereo.camera.ray(stereo.camera.cx_px,
-                                                              stereo.camera.cy_px))
-          .normalized());
+  const sim::RayHit centre =
+      sim::cast_ray(*world, stereo.left_pose.position_m,
+                    (stereo.left_pose.world_from_camera *
+                     stereo.camera.ray(stereo.camera.cx_px, stereo.camera.cy_px))
+                        .normalized());
   truth["ground_distance_m"] = centre.t;  // along the left optical axis (level: = depth)
   truth["stereo_params"] = {{"min_disparity_px", params.min_disparity_px},
                             {"num_disparities", params.num_disparities}};

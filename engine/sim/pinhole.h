@@ -22,8 +22,7 @@ struct Pinhole {
     return Eigen::Vector2d(cx_px + f_px * p.x() / p.z(), cy_px + f_px * p.y() / p.z());
   }
   bool inside(const Eigen::Vector2d& px) const {
-    return px.x() >= -0.5 && px.y() >= -0.5 && px.x() < width_px - 0.5 &&
-           px.y() < height_px - 0.5;
+    return px.x() >= -0.5 && px.y() >= -0.5 && px.x() < width_px - 0.5 && px.y() < height_px - 0.5;
   }
 };
 

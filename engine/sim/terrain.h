@@ -23,7 +23,7 @@ struct MoundSpec {  // a smooth dirt bump
 struct BlockSpec {  // a cinder block: a sharp box with a level top
   Eigen::Vector2d center_m{0, 0};
   Eigen::Vector3d size_m{0.39, 0.19, 0.20};  // length (along yaw), width, height
-  double yaw_deg = 0;                         // bearing of the length axis
+  double yaw_deg = 0;                        // bearing of the length axis
 };
 struct PalletSpec {  // a raised platform of deck boards with drop-off edges
   Eigen::Vector2d center_m{0, 0};
@@ -39,9 +39,9 @@ struct SlopeSpec {  // a planar ramp rising towards uphill_bearing_deg
 };
 
 struct TerrainSpec {
-  Eigen::Vector2d size_m{6, 6};  // centred on the world origin
-  double cell_m = 0.01;          // height-field spacing
-  double texel_m = 0.003;        // albedo texture spacing
+  Eigen::Vector2d size_m{6, 6};      // centred on the world origin
+  double cell_m = 0.01;              // height-field spacing
+  double texel_m = 0.003;            // albedo texture spacing
   double noise_amplitude_m = 0.008;  // gentle ground roughness (std dev)
   std::vector<DitchSpec> ditches;
   std::vector<MoundSpec> mounds;
@@ -76,13 +76,13 @@ class Terrain {
  private:
   bool intersect_grid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, double t1,
                       double* t_hit) const;
-  bool intersect_tile(int tj, int ti, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                      double t0, double t1, double* t_hit) const;
+  bool intersect_tile(int tj, int ti, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0,
+                      double t1, double* t_hit) const;
 
   TerrainSpec spec_;
   int nx_ = 0, ny_ = 0;  // height samples
   double x0_ = 0, y0_ = 0;
-  std::vector<float> h_;          // ny_ * nx_, row = y index
+  std::vector<float> h_;           // ny_ * nx_, row = y index
   int tiles_x_ = 0, tiles_y_ = 0;  // coarse max/min mip for skipping
   std::vector<float> tile_max_, tile_min_;
   double min_h_ = 0, max_h_ = 0;

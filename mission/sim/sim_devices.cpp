@@ -3,8 +3,12 @@
 // under the lock, so neither waits for the other).
 #include "mission/sim/sim_devices.h"
 
+#include <cmath>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <vector>
 
 #include "engine/common/stopwatch.h"
 #include "engine/sim/renderer.h"
@@ -12,7 +16,10 @@
 #include "engine/sim/world.h"
 #include "engine/stereo/stereo_calibration.h"
 #include "engine/stereo/stereo_pipeline.h"
+#include "engine/tracking/centering.h"
 #include "engine/tracking/geo_rectify.h"
+#include "engine/tracking/robot_tracker.h"
+#include "engine/tracking/tag_area_range.h"
 #include "engine/tracking/tag_detector.h"
 #include "engine/tracking/tag_pose.h"
 
@@ -137,38 +144,73 @@ class SimStereoSource : public StereoSource {
   std::uint32_t frame_ = 0;
 };
 
+// The nadir camera: renders the frame, follows the robot's tag with the
+// temporal tracker (decoded, or kept by its appearance beyond decoding
+// range) and turns its offset into a calm centering command.
 class SimTrackSource : public TrackSource {
  public:
   SimTrackSource(const SharedWorld& shared, const sim::SceneSpec& spec, TagDetector detector)
-      : shared_(shared), detector_(std::move(detector)), spec_(spec) {}
+      : shared_(shared), spec_(spec) {
+    auto tracker = RobotTracker::create(std::move(detector), RobotTrackerParams{});
+    if (tracker)
+      tracker_.emplace(std::move(tracker).value());
+    else
+      tracker_error_ = tracker.error();
+  }
 
   Expected<TrackObservation> observe(const VehicleState&) override {
     const Stopwatch watch;
+    if (!tracker_) return tracker_error_;
     const sim::World world = shared_.copy();
     sim::RenderOptions options;
     options.threads = 2;
     options.frame = frame_++;
     const sim::NadirFrame frame = sim::render_nadir(world, options);
+    const double time_s = world.uav.time_s();
+    auto result = tracker_->track(frame.image, time_s);
+    if (!result) return result.error();
     TrackObservation obs;
-    obs.frame_bgr = frame.image;
-    auto tags = detector_.detect(frame.image);
-    if (!tags) return tags.error();
     const sim::Pinhole& cam = frame.camera;
-    const CameraIntrinsics intrinsics{cam.f_px, cam.f_px, cam.cx_px + 0.5, cam.cy_px + 0.5,
-                                      cam.width_px, cam.height_px};
-    for (const TagDetection& tag : *tags) {
-      if (tag.id != spec_.robot.tag_id) continue;
-      auto pose = estimate_tag_pose(tag.corners_px, intrinsics, spec_.robot.tag_size_m);
-      if (!pose) continue;
-      const LevelOffset level = rectify_to_level(
-          pose->position_m, {frame.uav_pose.roll_deg, frame.uav_pose.pitch_deg, frame.uav_pose.yaw_deg});
-      obs.detected = true;
-      obs.range_m = pose->range_m;
-      obs.offset_x_m = pose->offset_x_m;
-      obs.offset_y_m = pose->offset_y_m;
-      obs.north_m = level.north_m;
-      obs.east_m = level.east_m;
-      break;
+    const CameraIntrinsics intrinsics{cam.f_px,        cam.f_px,     cam.cx_px + 0.5,
+                                      cam.cy_px + 0.5, cam.width_px, cam.height_px};
+    if (result->seen()) {
+      bool ranged = false;
+      cv::Vec3d position;
+      // The pose method needs corners; tracked corners come from the dark
+      // square or the scaled appearance, decoded ones from the detector.
+      if (auto pose = estimate_tag_pose(result->corners_px, intrinsics, spec_.robot.tag_size_m)) {
+        position = pose->position_m;
+        obs.range_m = pose->range_m;
+        ranged = true;
+      } else if (auto area = estimate_range_from_area(
+                     result->area_px, result->center_px, cam.width_px, cam.height_px,
+                     intrinsics.hfov_deg(), spec_.robot.tag_size_m)) {
+        position = cv::Vec3d(area->offset_x_m, area->offset_y_m, area->center_range_m);
+        obs.range_m = area->range_m;
+        ranged = true;
+      }
+      if (ranged) {
+        const LevelOffset level = rectify_to_level(
+            position, {frame.uav_pose.roll_deg, frame.uav_pose.pitch_deg, frame.uav_pose.yaw_deg});
+        obs.detected = true;
+        obs.offset_x_m = position[0];
+        obs.offset_y_m = position[1];
+        obs.north_m = level.north_m;
+        obs.east_m = level.east_m;
+      }
+    }
+    const CenteringCommand cmd = obs.detected ? centering_.update(obs.north_m, obs.east_m, time_s)
+                                              : centering_.update_lost(time_s);
+    obs.command_north_m = cmd.north_m;
+    obs.command_east_m = cmd.east_m;
+    obs.frame_bgr = frame.image.clone();
+    if (result->seen()) {
+      std::vector<cv::Point> outline;
+      for (const cv::Point2d& p : result->corners_px)
+        outline.emplace_back(int(std::lround(p.x - 0.5)), int(std::lround(p.y - 0.5)));
+      const cv::Scalar colour =
+          result->state == TrackState::kDecoded ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 255, 255);
+      cv::polylines(obs.frame_bgr, outline, true, colour, 2, cv::LINE_AA);
     }
     obs.latency_ms = watch.elapsed_ms();
     return obs;
@@ -176,7 +218,9 @@ class SimTrackSource : public TrackSource {
 
  private:
   const SharedWorld& shared_;
-  TagDetector detector_;
+  std::optional<RobotTracker> tracker_;
+  Error tracker_error_;
+  CenteringController centering_;
   sim::SceneSpec spec_;
   std::uint32_t frame_ = 0;
 };

@@ -1,0 +1,178 @@
+// nadir: the operator console. Opens the GLFW window, runs the plain frame
+// loop (poll events, update the mission, draw the views, render) over the
+// simulated devices and the mission archive.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "db/sqlite_mission_store.h"
+#include "engine/analysis/analysis_json.h"
+#include "mission/clock.h"
+#include "mission/mission.h"
+#include "mission/sim/sim_devices.h"
+#include "ui/console.h"
+#include "ui/console_options.h"
+#include "ui/style.h"
+
+namespace {
+
+// The frame loop sleeps to this rate: the captures' stereo and analysis run
+// on worker threads and need the CPU more than a faster screen does.
+constexpr double kFrameRateCap = 60;
+
+int no_display(const char* why) {
+  std::fprintf(stderr,
+               "nadir: no display available (%s). Run the mission headless with: "
+               "nadir-cli mission --sim --auto\n",
+               why);
+  return 2;
+}
+
+// Key presses since the last frame (see Console::KeyPress for why).
+std::vector<nadir::ui::Console::KeyPress> g_key_presses;
+
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) g_key_presses.push_back({key, mods});
+}
+
+void glfw_error(int code, const char* text) { std::fprintf(stderr, "nadir: GLFW %d: %s\n", code, text); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace nadir;
+  int exit_code = 0;
+  const auto options = ui::parse_console_options(argc, argv, exit_code);
+  if (!options) return exit_code;
+  if (!options->replay_db.empty()) {
+    std::fprintf(stderr,
+                 "nadir: --replay (supervisor mode) is not available in this build yet; use "
+                 "nadir-cli replay --db %s --mission ID\n",
+                 options->replay_db.c_str());
+    return 2;
+  }
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) return no_display("DISPLAY is not set");
+
+  // Devices and archive before the window: their errors are plain messages.
+  auto sim = SimDevices::create({options->scene, options->seed, false});
+  if (!sim) {
+    std::fprintf(stderr, "nadir: scene %s: %s\n", options->scene.c_str(), sim.error().message.c_str());
+    return 2;
+  }
+  const std::string archive = options->db_path.empty()
+                                  ? ui::default_archive_path(std::getenv("XDG_DATA_HOME"),
+                                                             std::getenv("HOME"))
+                                  : options->db_path;
+  std::error_code ec;
+  if (const auto dir = std::filesystem::path(archive).parent_path(); !dir.empty())
+    std::filesystem::create_directories(dir, ec);
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) {
+    std::fprintf(stderr, "nadir: %s\n", store.error().message.c_str());
+    return 2;
+  }
+
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) return no_display("cannot open the display");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(options->width, options->height, "Nadir", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    return no_display("no OpenGL 3.3 window could be created");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(0);  // paced by the loop itself (no vsync under Xvfb)
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  ui::apply_console_style(16);
+  // Installed first: ImGui's backend chains to it.
+  glfwSetKeyCallback(window, on_key);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  SteadyClock clock;
+  MissionConfig config;
+  config.operator_name = options->operator_name;
+  auto mission = std::make_unique<Mission>((*sim)->devices(), **store, clock, config,
+                                           /*synchronous_work=*/false);
+  MissionInfo info;
+  info.name = "console " + options->scene + " seed " + std::to_string(options->seed);
+  info.operator_name = options->operator_name;
+  info.scene = options->scene;
+  info.seed = options->seed;
+  info.config_json = nlohmann::json{{"analysis", analysis_params_to_json(config.analysis)},
+                                    {"rotation_deg", config.rotation_deg},
+                                    {"scene", nlohmann::json::parse((*sim)->scene_json())}}
+                         .dump();
+  if (Status s = mission->open(info); !s) {
+    std::fprintf(stderr, "nadir: %s: %s\n", archive.c_str(), s.error().message.c_str());
+    return 2;
+  }
+  SimDevices* devices = sim->get();
+  auto console = std::make_unique<ui::Console>(
+      *mission, ui::ConsoleSetup{archive, [devices](double forward_m_s, double turn_deg_s) {
+                                   devices->drive_robot(forward_m_s, turn_deg_s);
+                                 }});
+
+  std::string title;
+  long frame = 0;
+  auto next_frame = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(window) && !console->quit_requested()) {
+    glfwPollEvents();
+    mission->update();
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    console->frame(glfwGetTime(), g_key_presses);
+    g_key_presses.clear();
+    ImGui::Render();
+
+    if (const std::string t = console->window_title(); t != title) {
+      title = t;
+      glfwSetWindowTitle(window, title.c_str());
+    }
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    glViewport(0, 0, w, h);
+    glClearColor(0.1f, 0.1f, 0.12f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window);
+
+    if (options->frames > 0 && ++frame >= options->frames) break;
+    next_frame += std::chrono::microseconds(long(1e6 / kFrameRateCap));
+    const auto now = std::chrono::steady_clock::now();
+    if (next_frame > now) std::this_thread::sleep_until(next_frame);
+    else next_frame = now;  // late: do not try to catch up
+  }
+  std::fprintf(stderr, "nadir: %s at %s, %.0f FPS; archive %s\n", console->window_title().c_str(),
+               mission_state_name(mission->model().state), console->fps(), archive.c_str());
+
+  console.reset();  // GL objects go before the context
+  mission.reset();  // waits for background work
+  if (Status s = (*store)->flush(); !s) std::fprintf(stderr, "nadir: %s\n", s.error().message.c_str());
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}

@@ -1,0 +1,52 @@
+// The thesis' Table 4.3 reproduced: how far the 0.305 m tag is found in more
+// than 3 frames per second, decoded fresh and tracked from close, static and
+// vibrating, for one resolution and field of view.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "engine/common/expected.h"
+
+namespace nadir {
+
+struct RangeExperimentOptions {
+  std::string family = "tag36h11";
+  double tag_size_m = 0.305;
+  double camera_fps = 15.0;      // the thesis' camera
+  int frames_per_window = 15;    // one second
+  int min_found_per_window = 4;  // "found in more than 3 frames per second"
+  // Decoded range: distances grow by this fraction per step, one window each.
+  double decoded_step = 0.03;
+  // Tracked range: the robot is acquired with an edge of start_edge_px and
+  // the distance then grows by this fraction per frame (lowered, then driving off).
+  double tracked_step = 0.01;
+  double start_edge_px = 40.0;
+  // The UAV's hover sway (roll/pitch) and, when vibrating, airframe
+  // vibration over the exposure (the simulator's defaults: 0.3 deg at 35 Hz,
+  // 10 ms, 5 sub-frames).
+  double sway_amplitude_deg = 1.0, sway_period_s = 4.0;
+  double vibration_amplitude_deg = 0.3, vibration_frequency_hz = 35.0;
+  double exposure_ms = 10.0;
+  int blur_samples = 5;
+  double noise_sigma = 2.0;
+  std::uint64_t seed = 7;
+};
+
+struct RangeCellResult {
+  int width_px = 0, height_px = 0;
+  double hfov_deg = 0;
+  bool vibration = false;
+  // Farthest distance passing the window criterion, m.
+  double decoded_range_m = 0;  // fresh detections (no decimation, no history)
+  double tracked_range_m = 0;  // RobotTracker, acquired close, carried outwards
+  double decoded_edge_px = 0, tracked_edge_px = 0;  // the tag's edge there
+  int tracked_frames = 0;
+  double tracker_mean_latency_ms = 0, tracker_max_latency_ms = 0;
+};
+
+Expected<RangeCellResult> run_range_cell(int width_px, int height_px, double hfov_deg,
+                                         bool vibration,
+                                         const RangeExperimentOptions& options = {});
+
+}  // namespace nadir

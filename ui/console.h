@@ -1,0 +1,71 @@
+// Console: the operator's screen for one mission — every view, the key
+// dispatch and the view settings. The frame loop (app/console) calls
+// frame() between ImGui::NewFrame and ImGui::Render; nothing here blocks.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+
+#include "mission/mission.h"
+#include "ui/alarm_strip.h"
+#include "ui/fps_counter.h"
+#include "ui/help_overlay.h"
+#include "ui/key_bindings.h"
+#include "ui/mission_panel.h"
+#include "ui/scene_view.h"
+#include "ui/status_bar.h"
+#include "ui/tracking_panel.h"
+#include "ui/vehicle_panel.h"
+#include "ui/view_settings.h"
+
+namespace nadir::ui {
+
+struct ConsoleSetup {
+  std::string archive_path;
+  // Drives the simulated robot (arrow keys); empty with real hardware.
+  std::function<void(double forward_m_s, double turn_deg_s)> drive_robot;
+};
+
+class Console {
+ public:
+  Console(Mission& mission, ConsoleSetup setup);
+
+  // A key press (or repeat) as GLFW reported it. The frame loop collects
+  // them in a key callback: ImGui 1.86 only keeps key state, and a press and
+  // release within one frame (a quick tap, xdotool) would be lost.
+  struct KeyPress {
+    int key;
+    int mods;  // GLFW_MOD_*
+  };
+  // Keys, then every view. `now_s` is a monotonic time for the FPS.
+  void frame(double now_s, std::span<const KeyPress> keys);
+  bool quit_requested() const { return quit_; }
+  // "Nadir - ChooseSite - mission 3": scripts find the window and its step by it.
+  std::string window_title() const;
+  // What a key does in the console (also for tests of the dispatch).
+  void apply(Action action);
+  const ViewSettings& settings() const { return settings_; }
+  double fps() const { return fps_.fps(); }
+
+ private:
+  void handle_keys(std::span<const KeyPress> keys);
+  void drive();
+
+  Mission& mission_;
+  ConsoleSetup setup_;
+  ViewSettings settings_;
+  FpsCounter fps_;
+  bool quit_ = false;
+  double drive_forward_ = 0, drive_turn_ = 0;
+
+  AlarmStrip alarms_;
+  MissionPanel mission_panel_;
+  VehiclePanel vehicle_panel_;
+  SceneView scene_;
+  TrackingPanel tracking_;
+  HelpOverlay help_;
+  StatusBar status_;
+};
+
+}  // namespace nadir::ui

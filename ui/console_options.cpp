@@ -1,0 +1,41 @@
+// The console's options with CLI11.
+#include "ui/console_options.h"
+
+#include <CLI/CLI.hpp>
+
+namespace nadir::ui {
+
+std::optional<ConsoleOptions> parse_console_options(int argc, const char* const* argv,
+                                                    int& exit_code) {
+  ConsoleOptions o;
+  CLI::App app{
+      "nadir: the operator console. Guides a simulated (or real) mission step by step: "
+      "captures, rotation, site choice, lowering and tracking, recorded in an archive."};
+  app.add_option("--scene", o.scene, "Simulated scene: a name in assets/scenes or a JSON file")
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "Simulator seed")->capture_default_str();
+  app.add_option("--db", o.db_path,
+                 "Mission archive (SQLite); default $XDG_DATA_HOME/nadir/missions.db");
+  app.add_option("--operator", o.operator_name, "Operator name stored with every decision")
+      ->capture_default_str();
+  app.add_option("--replay", o.replay_db, "Open an archive as supervisor (not available yet)");
+  app.add_option("--frames", o.frames, "Exit after N frames (tests and benchmarks)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--width", o.width, "Window width")->check(CLI::Range(320, 8192));
+  app.add_option("--height", o.height, "Window height")->check(CLI::Range(240, 8192));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e) == 0 ? 0 : 2;
+    return std::nullopt;
+  }
+  return o;
+}
+
+std::string default_archive_path(const char* xdg_data_home, const char* home) {
+  if (xdg_data_home && *xdg_data_home) return std::string(xdg_data_home) + "/nadir/missions.db";
+  if (home && *home) return std::string(home) + "/.local/share/nadir/missions.db";
+  return "missions.db";
+}
+
+}  // namespace nadir::ui

@@ -1,0 +1,30 @@
+// The console's command line (`nadir --help`) and where its archive lives by
+// default, kept apart from the window so both are unit-tested.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace nadir::ui {
+
+struct ConsoleOptions {
+  std::string scene = "mission_default";
+  std::uint64_t seed = 1;
+  std::string db_path;  // empty: default_archive_path()
+  std::string operator_name = "operator";
+  std::string replay_db;  // supervisor mode (not built yet)
+  int frames = 0;         // exit after this many frames (tests); 0 = run until closed
+  int width = 1600, height = 900;
+};
+
+// Parses argv. nullopt and `exit_code` set when the program should exit now
+// (--help: 0, bad arguments: 2), with the message already printed.
+std::optional<ConsoleOptions> parse_console_options(int argc, const char* const* argv,
+                                                    int& exit_code);
+
+// $XDG_DATA_HOME/nadir/missions.db, else $HOME/.local/share/nadir/missions.db,
+// else ./missions.db. Pass the environment's values (null when unset).
+std::string default_archive_path(const char* xdg_data_home, const char* home);
+
+}  // namespace nadir::ui

@@ -1,0 +1,62 @@
+// The key table. F1 colours by slope as in the thesis, so help is on ? and H.
+#include "ui/key_bindings.h"
+
+#include <GLFW/glfw3.h>
+
+namespace nadir::ui {
+namespace {
+
+constexpr KeyBinding kBindings[] = {
+    {GLFW_KEY_ENTER, false, Action::Primary, "Enter", "primary action of the step"},
+    {GLFW_KEY_KP_ENTER, false, Action::Primary, "", ""},
+    {GLFW_KEY_K, false, Action::AckOldest, "K", "acknowledge the oldest open alarm"},
+    {GLFW_KEY_K, true, Action::AckAll, "Ctrl+K", "acknowledge all open alarms"},
+    {GLFW_KEY_SLASH, false, Action::Help, "? or H", "this help"},
+    {GLFW_KEY_H, false, Action::Help, "", ""},
+    {GLFW_KEY_ESCAPE, false, Action::Close, "Esc", "close help or a dialog"},
+    {GLFW_KEY_Q, true, Action::Quit, "Ctrl+Q", "quit (the archive keeps the mission)"},
+    {GLFW_KEY_2, false, Action::View2D, "2", "2D image with the analysis overlay"},
+    {GLFW_KEY_3, false, Action::View3D, "3", "3D point cloud"},
+    {GLFW_KEY_5, false, Action::ViewBoth, "5", "2D and 3D side by side"},
+    {GLFW_KEY_V, false, Action::CycleCapture, "V",
+     "show capture 1, capture 2, or both side by side"},
+    {GLFW_KEY_B, false, Action::TogglePlanes, "B", "best-fit planes on/off (3D)"},
+    {GLFW_KEY_P, false, Action::ToggleCables, "P", "cables on/off (3D)"},
+    {GLFW_KEY_F1, false, Action::ColorSlope, "F1", "colour planes by slope"},
+    {GLFW_KEY_F2, false, Action::ColorNeighbor, "F2", "colour planes by neighbour angle"},
+    {GLFW_KEY_F3, false, Action::ColorAcceptable, "F3", "colour planes by acceptability"},
+    {GLFW_KEY_F4, false, Action::ColorKurtosis, "F4", "colour planes by kurtosis"},
+    {GLFW_KEY_F5, false, Action::ColorTraversable, "F5", "colour planes by traversability"},
+    {GLFW_KEY_D, false, Action::YawPlus, "D / A", "yaw the 3D view + / -"},
+    {GLFW_KEY_A, false, Action::YawMinus, "", ""},
+    {GLFW_KEY_S, false, Action::PitchPlus, "S / W", "pitch the 3D view + / -"},
+    {GLFW_KEY_W, false, Action::PitchMinus, "", ""},
+    {GLFW_KEY_Q, false, Action::RollPlus, "Q / E", "roll the 3D view + / -"},
+    {GLFW_KEY_E, false, Action::RollMinus, "", ""},
+    {GLFW_KEY_Z, false, Action::ZoomIn, "Z / X", "zoom the 3D view in / out"},
+    {GLFW_KEY_X, false, Action::ZoomOut, "", ""},
+    {GLFW_KEY_0, false, Action::ResetView, "0", "reset the 3D view"},
+};
+
+constexpr HelpLine kExtra[] = {
+    {"Arrows (held)", "drive the robot (simulation, Track step)"},
+    {"Mouse over 2D", "cell numbers: slope, neighbour angle, points, area, safe moves"},
+    {"Click in 2D", "choose that cell as the site (Choose site step)"},
+    {"Left drag in 3D", "orbit"},
+    {"Right drag in 3D", "pan"},
+    {"Wheel in 3D", "zoom"},
+    {"Click an alarm", "acknowledge it"},
+};
+
+}  // namespace
+
+std::span<const KeyBinding> key_bindings() { return kBindings; }
+std::span<const HelpLine> extra_help_lines() { return kExtra; }
+
+std::optional<Action> action_for_key(int key, bool ctrl) {
+  for (const KeyBinding& b : kBindings)
+    if (b.key == key && b.ctrl == ctrl) return b.action;
+  return std::nullopt;
+}
+
+}  // namespace nadir::ui

@@ -1,0 +1,17 @@
+// StatusBar: measured frames per second, the archive (path and write state),
+// mission time and state, along the bottom of the window.
+#pragma once
+
+#include <string>
+
+#include "mission/mission.h"
+#include "ui/layout.h"
+
+namespace nadir::ui {
+
+class StatusBar {
+ public:
+  void draw(Mission& mission, const std::string& archive_path, double fps, const Rect& r);
+};
+
+}  // namespace nadir::ui
