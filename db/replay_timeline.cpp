@@ -12,6 +12,7 @@
 
 #include "engine/analysis/analysis_params.h"
 #include "engine/cloud/ply_format.h"
+#include "mission/cross_view_site.h"
 #include "mission/robot_cell.h"
 
 namespace nadir {
@@ -69,7 +70,11 @@ struct ReplayTimeline::Cache {
   std::vector<bool> tried;
   std::vector<std::shared_ptr<const CaptureOutcome>> decoded;
   std::vector<AnalysisParams> params;
-  std::map<std::pair<std::size_t, std::size_t>, CableViewComparison> views;
+  struct Views {
+    CableViewComparison comparison;
+    SiteRecommendation site;  // across both views
+  };
+  std::map<std::pair<std::size_t, std::size_t>, Views> views;
   std::vector<std::string> discrepancies;
 };
 
@@ -324,18 +329,19 @@ MissionModel ReplayTimeline::model_at(double t_s) const {
     if (it == cache_->views.end()) {
       CableMatchParams match = c.params[shown[1]].matching;
       match.expected_rotation_deg = m.measured_rotation_deg;
-      it = cache_->views
-               .emplace(key, compare_cable_views(m.captures[0]->analysis.cables.cables,
-                                                 m.captures[1]->analysis.cables.cables, match))
-               .first;
+      Cache::Views v;
+      v.comparison = compare_cable_views(m.captures[0]->analysis.cables.cables,
+                                         m.captures[1]->analysis.cables.cables, match);
+      v.site = recommend_site_across_views(*m.captures[0], *m.captures[1], v.comparison);
+      it = cache_->views.emplace(key, std::move(v)).first;
     }
-    m.cable_views = it->second;
+    m.cable_views = it->second.comparison;
+    m.recommended_site = it->second.site;
   }
 
   if (site.row >= 0) {
     m.site = {site.row, site.col, site.recommended, site.inside, 0};
-    const CaptureOutcome* sc = m.site_capture();
-    if (site.recommended && sc) m.site.clearance_m = sc->analysis.site.clearance_m;
+    if (site.recommended) m.site.clearance_m = m.recommended_site.clearance_m;
   }
 
   for (const TrackSampleRecord& s : mission_.track_samples)

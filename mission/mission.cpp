@@ -8,6 +8,7 @@
 
 #include "engine/analysis/analysis_json.h"
 #include "engine/cloud/ply_format.h"
+#include "mission/cross_view_site.h"
 #include "mission/robot_cell.h"
 
 namespace nadir {
@@ -184,13 +185,15 @@ bool Mission::choose_cell(int row, int col) {
   const auto& t = c->analysis.traversability;
   const std::size_t i = std::size_t(row * c->analysis.grid.cols + col);
   const int largest = t.largest_region >= 0 ? t.regions[std::size_t(t.largest_region)].id : -2;
-  model_.site = {row, col, c->analysis.site.found && c->analysis.site.row == row &&
-                               c->analysis.site.col == col,
+  const SiteRecommendation& r = model_.recommended_site;
+  model_.site = {row, col, r.found && r.row == row && r.col == col,
                  t.region_of_cell[i] == largest, 0};
-  if (model_.site.recommended) model_.site.clearance_m = c->analysis.site.clearance_m;
-  const nlohmann::json data = {{"row", row}, {"col", col},
+  if (model_.site.recommended) model_.site.clearance_m = r.clearance_m;
+  const nlohmann::json data = {{"row", row},
+                               {"col", col},
                                {"inside_largest_region", model_.site.inside_largest_region},
-                               {"recommended", model_.site.recommended}};
+                               {"recommended", model_.site.recommended},
+                               {"clearance_m", model_.site.clearance_m}};
   record(EventKind::Decision,
          config_.operator_name + " chose cell (" + std::to_string(row) + ", " +
              std::to_string(col) + ")" +
@@ -365,6 +368,7 @@ void Mission::on_captures_complete() {
   match.expected_rotation_deg = model_.measured_rotation_deg;
   model_.cable_views = compare_cable_views(first->analysis.cables.cables,
                                            second->analysis.cables.cables, match);
+  model_.recommended_site = recommend_site_across_views(*first, *second, *model_.cable_views);
   for (const HiddenCable& h : model_.cable_views->hidden) {
     char text[200];
     std::snprintf(text, sizeof text,
@@ -378,12 +382,11 @@ void Mission::on_captures_complete() {
 }
 
 void Mission::choose_recommended_site() {
-  const CaptureOutcome* c = model_.site_capture();
-  if (c && c->analysis.site.found) {
-    choose_cell(c->analysis.site.row, c->analysis.site.col);
+  const SiteRecommendation& r = model_.recommended_site;
+  if (r.found) {
+    choose_cell(r.row, r.col);
   } else {
-    raise_alarm("no-site", AlarmSeverity::Caution,
-                "No traversable site found: " + (c ? c->analysis.site.reason : std::string("no analysis")));
+    raise_alarm("no-site", AlarmSeverity::Caution, "No traversable site found: " + r.reason);
   }
 }
 

@@ -37,6 +37,9 @@ struct MissionModel {
   // Cables matched across the rotation, with the measured image rotation.
   std::optional<CableViewComparison> cable_views;
   double measured_rotation_deg = 0;
+  // The site recommendation once both views are compared: view 2's grid,
+  // clear of the cables of both views (see cross_view_site.h).
+  SiteRecommendation recommended_site;
   double rotation_target_yaw_deg = 0;
   SiteChoice site;
   AlarmList alarms;

@@ -5,27 +5,18 @@
 #include <numbers>
 
 namespace nadir {
-namespace {
 
-// The capture's reference camera: its position (east, north) and its image
-// axes on the ground (camera x = the vehicle's right, camera y = its tail).
-struct CaptureFrame {
-  double cam_e, cam_n, right_e, right_n, fwd_e, fwd_n;
-};
-
-CaptureFrame capture_frame(const CaptureOutcome& capture) {
+CaptureGroundFrame capture_ground_frame(const CaptureOutcome& capture) {
   const VehiclePoseRecord& at = capture.capture.pose;
   const double yaw = at.yaw_deg * std::numbers::pi / 180.0;
-  CaptureFrame f{0, 0, std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw)};
+  CaptureGroundFrame f{0, 0, std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw)};
   f.cam_e = at.x_m + capture.capture.reference_camera_right_m * f.right_e;
   f.cam_n = at.y_m + capture.capture.reference_camera_right_m * f.right_n;
   return f;
 }
 
-}  // namespace
-
 WorldPoint cell_world_position(const CaptureOutcome& capture, int row, int col) {
-  const CaptureFrame f = capture_frame(capture);
+  const CaptureGroundFrame f = capture_ground_frame(capture);
   const CellPlane& cell = capture.analysis.grid.at(row, col);
   return {f.cam_e + cell.centroid_x_m * f.right_e - cell.centroid_y_m * f.fwd_e,
           f.cam_n + cell.centroid_x_m * f.right_n - cell.centroid_y_m * f.fwd_n};
@@ -33,7 +24,7 @@ WorldPoint cell_world_position(const CaptureOutcome& capture, int row, int col) 
 
 RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseRecord& uav_now,
                             double north_m, double east_m) {
-  const CaptureFrame f = capture_frame(capture);
+  const CaptureGroundFrame f = capture_ground_frame(capture);
   const double de = uav_now.x_m + east_m - f.cam_e, dn = uav_now.y_m + north_m - f.cam_n;
   RobotCell cell;
   cell.x_m = de * f.right_e + dn * f.right_n;

@@ -8,6 +8,14 @@
 
 namespace nadir {
 
+// A capture's reference camera on the ground: its position (east, north, m)
+// and its image axes (camera x = the vehicle's right, camera y = its tail)
+// as east/north unit vectors. Assumes a level capture looking straight down.
+struct CaptureGroundFrame {
+  double cam_e, cam_n, right_e, right_n, fwd_e, fwd_n;
+};
+CaptureGroundFrame capture_ground_frame(const CaptureOutcome& capture);
+
 struct RobotCell {
   int row = -1, col = -1;  // -1: outside the analysed area
   double x_m = 0, y_m = 0;  // robot in the capture's camera frame

@@ -1,13 +1,46 @@
-// Hidden-cable markers: the expectation is only an orientation (the rotation
-// does not say where the cable lies), so the line goes through the centre.
+// Hidden-cable markers: the other view's cable pixels go to the ground, into
+// this view's camera frame through the two capture poses, and back to the
+// pixel of the grid cell they fall in.
 #include "ui/cable_marker.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+
+#include "mission/cross_view_site.h"
 
 namespace nadir::ui {
+namespace {
+
+struct Pixel {
+  double col = 0, row = 0;
+};
+
+// The pixel (centre of the containing cell) of the cable's ground point
+// nearest the point below `to`'s camera; none when no point lies in its grid.
+std::optional<Pixel> cable_pixel_in(const CaptureOutcome& from, const CaptureOutcome& to,
+                                    const Cable& cable) {
+  std::optional<Pixel> best;
+  double best_d = std::numeric_limits<double>::max();
+  for (const GroundPoint& g : cable_hazards(from.analysis.grid, {cable})) {
+    const GroundPoint p = transfer_ground_point(from, to, g);
+    const double d = std::hypot(p.x_m, p.y_m);
+    if (d >= best_d) continue;
+    for (const CellPlane& c : to.analysis.grid.cells) {
+      if (!c.valid || p.x_m < c.x_min_m || p.x_m > c.x_max_m || p.y_m < c.y_min_m ||
+          p.y_m > c.y_max_m)
+        continue;
+      best_d = d;
+      best = Pixel{(c.col0 + c.col1) / 2.0, (c.row0 + c.row1) / 2.0};
+      break;
+    }
+  }
+  return best;
+}
+
+}  // namespace
 
 ImageSegment line_through(double cc, double cr, double orientation_deg, int width, int height) {
   const double a = orientation_deg * std::numbers::pi / 180;
@@ -26,15 +59,22 @@ ImageSegment line_through(double cc, double cr, double orientation_deg, int widt
   return {cc - t0 * dc, cr - t0 * dr, cc + t1 * dc, cr + t1 * dr};
 }
 
-std::vector<HiddenCableMarker> hidden_cable_markers(const CableViewComparison& comparison,
-                                                    int view, int width, int height) {
+std::vector<HiddenCableMarker> hidden_cable_markers(const MissionModel& m, int view, int width,
+                                                    int height) {
   std::vector<HiddenCableMarker> markers;
-  for (const HiddenCable& h : comparison.hidden) {
+  if (!m.cable_views || !m.capture(1) || !m.capture(2)) return markers;
+  for (const HiddenCable& h : m.cable_views->hidden) {
     if (h.view == view) continue;  // seen here: the overlay draws the cable itself
-    markers.push_back({line_through(width / 2.0, height / 2.0, h.expected_orientation_deg, width,
-                                    height),
-                       "hidden cable expected here (seen in view " + std::to_string(h.view) +
-                           " only)"});
+    const CaptureOutcome& from = *m.capture(h.view);
+    const auto& cables = from.analysis.cables.cables;
+    std::optional<Pixel> at;
+    if (h.cable_index >= 0 && std::size_t(h.cable_index) < cables.size())
+      at = cable_pixel_in(from, *m.capture(view), cables[std::size_t(h.cable_index)]);
+    const Pixel through = at.value_or(Pixel{width / 2.0, height / 2.0});
+    markers.push_back(
+        {line_through(through.col, through.row, h.expected_orientation_deg, width, height),
+         "hidden cable expected " + std::string(at ? "here" : "at this angle, outside this view") +
+             " (seen in view " + std::to_string(h.view) + " only)"});
   }
   return markers;
 }

@@ -1,11 +1,11 @@
 // Where the scene view draws the hidden-cable finding: in the view that did
-// not see the cable, a line at the orientation it was expected at.
+// not see the cable, a line where and at the orientation it was expected.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "engine/cables/cable_views.h"
+#include "mission/mission_model.h"
 
 namespace nadir::ui {
 
@@ -23,9 +23,11 @@ struct HiddenCableMarker {
   std::string label;  // "hidden cable expected here (seen in view 1 only)"
 };
 
-// The markers to draw on capture `view` (1 or 2): one per cable seen only in
-// the other view, through the image centre at its expected orientation.
-std::vector<HiddenCableMarker> hidden_cable_markers(const CableViewComparison& comparison,
-                                                    int view, int width, int height);
+// The markers to draw on capture `view` (1 or 2) of `m`: one per cable seen
+// only in the other view, at its expected orientation through where the
+// other view's cable lies on the ground (through the image centre when that
+// place is outside this view's analysed area, and then labelled so).
+std::vector<HiddenCableMarker> hidden_cable_markers(const MissionModel& m, int view, int width,
+                                                    int height);
 
 }  // namespace nadir::ui

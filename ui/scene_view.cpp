@@ -164,7 +164,7 @@ void SceneView::draw_capture(Mission& mission, const CaptureOutcome& c, float wi
   }
   // Hidden cables: a dashed line where the other view saw one.
   if (m.cable_views) {
-    for (const HiddenCableMarker& mk : hidden_cable_markers(*m.cable_views, view, img_w, img_h)) {
+    for (const HiddenCableMarker& mk : hidden_cable_markers(m, view, img_w, img_h)) {
       const ImVec2 a = to_screen(mk.segment.col0, mk.segment.row0);
       const ImVec2 b = to_screen(mk.segment.col1, mk.segment.row1);
       dashed_line(draw, a, b, kCautionAmber, 3);

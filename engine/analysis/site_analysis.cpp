@@ -4,21 +4,18 @@
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
-namespace {
 
-// Cable pixels projected onto the ground. Every few pixels is enough: the
-// site's clearance is measured in decimetres, the pixels are millimetres apart.
-std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const CableDetection& cables) {
+// Every few pixels is enough: the site's clearance is measured in decimetres,
+// the pixels are millimetres apart.
+std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables) {
   constexpr std::size_t kStride = 4;
   std::vector<GroundPoint> hazards;
-  for (const Cable& cable : cables.cables)
+  for (const Cable& cable : cables)
     for (std::size_t k = 0; k < cable.pixels.size(); k += kStride)
       if (auto xy = pixel_to_ground_m(grid, cable.pixels[k].row, cable.pixels[k].col))
         hazards.push_back({(*xy)[0], (*xy)[1]});
   return hazards;
 }
-
-}  // namespace
 
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params) {
   SiteAnalysis result;
@@ -34,7 +31,7 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   step.restart();
   result.traversability = analyze_traversability(result.grid, params.terrain);
   result.site =
-      recommend_site(result.grid, result.traversability, cable_hazards(result.grid, result.cables));
+      recommend_site(result.grid, result.traversability, cable_hazards(result.grid, result.cables.cables));
   result.timings.traversability_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   return result;

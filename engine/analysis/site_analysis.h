@@ -26,6 +26,10 @@ struct SiteAnalysis {
   AnalysisTimings timings;
 };
 
+// The ground points (camera frame) under the cables' pixels: the site keeps
+// its distance from them.
+std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables);
+
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params);
 
 }  // namespace nadir

@@ -1,0 +1,33 @@
+// Cables seen only before the rotation become hazards of the site chosen after it.
+#include "mission/cross_view_site.h"
+
+#include "engine/analysis/site_analysis.h"
+#include "mission/robot_cell.h"
+
+namespace nadir {
+
+GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutcome& to,
+                                  GroundPoint p) {
+  const CaptureGroundFrame a = capture_ground_frame(from), b = capture_ground_frame(to);
+  const double e = a.cam_e + p.x_m * a.right_e - p.y_m * a.fwd_e;
+  const double n = a.cam_n + p.x_m * a.right_n - p.y_m * a.fwd_n;
+  const double de = e - b.cam_e, dn = n - b.cam_n;
+  return {de * b.right_e + dn * b.right_n, -(de * b.fwd_e + dn * b.fwd_n)};
+}
+
+SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
+                                               const CaptureOutcome& second,
+                                               const CableViewComparison& comparison) {
+  const SiteAnalysis& site_view = second.analysis;
+  std::vector<GroundPoint> hazards = cable_hazards(site_view.grid, site_view.cables.cables);
+  std::vector<Cable> first_only;
+  for (const HiddenCable& h : comparison.hidden)
+    if (h.view == 1 && h.cable_index >= 0 &&
+        std::size_t(h.cable_index) < first.analysis.cables.cables.size())
+      first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
+  for (const GroundPoint& p : cable_hazards(first.analysis.grid, first_only))
+    hazards.push_back(transfer_ground_point(first, second, p));
+  return recommend_site(site_view.grid, site_view.traversability, hazards);
+}
+
+}  // namespace nadir

@@ -1,0 +1,24 @@
+// The site recommendation after both captures: the second view's analysis,
+// keeping clear also of the cables only the first view saw (a cable parallel
+// to the baseline in view 2 is invisible there but no less in the way).
+#pragma once
+
+#include "engine/cables/cable_views.h"
+#include "engine/terrain/site.h"
+#include "mission/mission_model.h"
+
+namespace nadir {
+
+// A ground point in `from`'s camera frame (x right, y toward the tail, metres)
+// expressed in `to`'s camera frame, through the world positions of the poses
+// the two captures were taken from.
+GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutcome& to,
+                                  GroundPoint p);
+
+// The recommendation on `second`'s grid with `second`'s cables plus every
+// cable of `first` that the comparison found in view 1 only.
+SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
+                                               const CaptureOutcome& second,
+                                               const CableViewComparison& comparison);
+
+}  // namespace nadir
