@@ -12,6 +12,7 @@
 
 #include "mission/clock.h"
 #include "mission/mission_config.h"
+#include "mission/mission_control.h"
 #include "mission/mission_model.h"
 #include "mission/mission_store.h"
 #include "mission/robot_cell.h"
@@ -27,13 +28,13 @@ struct MissionDevices {
 // Why accepting the chosen site is refused right now (empty: it may be accepted).
 std::vector<std::string> site_blockers(const MissionModel& model);
 
-class Mission {
+class Mission final : public MissionControl {
  public:
   // synchronous_work: run captures and tracking inline in update() (tests,
   // headless runs); otherwise on worker threads (the console).
   Mission(MissionDevices devices, MissionStore& store, const Clock& clock, MissionConfig config,
           bool synchronous_work);
-  ~Mission();
+  ~Mission() override;
   Mission(const Mission&) = delete;
   Mission& operator=(const Mission&) = delete;
 
@@ -43,21 +44,23 @@ class Mission {
   // Operator commands. Each returns false (and says why in the log) when it
   // does not apply now.
   bool start();
-  bool confirm();  // the primary action of the current step (Enter)
-  bool choose_cell(int row, int col);
+  bool confirm() override;
+  bool choose_cell(int row, int col) override;
   bool accept_site();
-  bool override_site(const std::string& reason);
-  bool acknowledge(int alarm_id);
-  bool acknowledge_all();
-  bool abort(const std::string& reason);
+  bool override_site(const std::string& reason) override;
+  bool acknowledge(int alarm_id) override;
+  bool acknowledge_all() override;
+  bool abort(const std::string& reason) override;
   bool finish();
 
   // Steps the vehicle, collects finished work, checks timeouts.
   void update();
 
-  const MissionModel& model() const { return model_; }
+  const MissionModel& model() const override { return model_; }
   const MissionConfig& config() const { return config_; }
-  std::int64_t mission_id() const { return mission_id_; }
+  std::int64_t mission_id() const override { return mission_id_; }
+  bool live() const override { return true; }
+  std::string store_error() const override { return store_.last_error(); }
   MissionStore& store() { return store_; }
 
   // Restores a mission recorded in the archive (after a crash) and continues

@@ -32,7 +32,7 @@ float AlarmStrip::desired_height(const MissionModel& m, const ViewSettings& s) {
   return 34 + kRowH * float(rows);
 }
 
-void AlarmStrip::draw(Mission& mission, const Rect& r, ViewSettings& settings) {
+void AlarmStrip::draw(MissionControl& mission, const Rect& r, ViewSettings& settings) {
   begin_panel("Alarms", r, ImGuiWindowFlags_NoTitleBar);
   const MissionModel& m = mission.model();
   const auto open = open_alarms(m.alarms);

@@ -3,7 +3,7 @@
 // acknowledged ones greyed in an expandable history.
 #pragma once
 
-#include "mission/mission.h"
+#include "mission/mission_control.h"
 #include "ui/layout.h"
 #include "ui/view_settings.h"
 
@@ -13,7 +13,7 @@ class AlarmStrip {
  public:
   // The height the strip needs now (it grows with open alarms).
   static float desired_height(const MissionModel& model, const ViewSettings& settings);
-  void draw(Mission& mission, const Rect& r, ViewSettings& settings);
+  void draw(MissionControl& mission, const Rect& r, ViewSettings& settings);
 };
 
 }  // namespace nadir::ui

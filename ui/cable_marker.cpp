@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "mission/cross_view_site.h"
 
@@ -18,16 +19,33 @@ struct Pixel {
   double col = 0, row = 0;
 };
 
-// The pixel (centre of the containing cell) of the cable's ground point
-// nearest the point below `to`'s camera; none when no point lies in its grid.
+// A pixel of the cable's line in `to`: the centre of the cell holding one of
+// its ground points. The points' median offset across the expected direction
+// places the line (a few stray edge pixels must not pull it); of the points
+// on it, the one nearest the point below the camera is used. None when no
+// such point lies in `to`'s grid.
 std::optional<Pixel> cable_pixel_in(const CaptureOutcome& from, const CaptureOutcome& to,
-                                    const Cable& cable) {
+                                    const Cable& cable, double expected_orientation_deg) {
+  const double a = expected_orientation_deg * std::numbers::pi / 180;
+  const double nx = -std::sin(a), ny = std::cos(a);  // normal of the expected direction
+  std::vector<GroundPoint> points;
+  std::vector<double> offsets;
+  for (const GroundPoint& g : cable_hazards(from.analysis.grid, {cable})) {
+    points.push_back(transfer_ground_point(from, to, g));
+    offsets.push_back(points.back().x_m * nx + points.back().y_m * ny);
+  }
+  if (points.empty()) return std::nullopt;
+  std::vector<double> sorted = offsets;
+  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  constexpr double kOnLineM = 0.03;
+
   std::optional<Pixel> best;
   double best_d = std::numeric_limits<double>::max();
-  for (const GroundPoint& g : cable_hazards(from.analysis.grid, {cable})) {
-    const GroundPoint p = transfer_ground_point(from, to, g);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const GroundPoint& p = points[i];
     const double d = std::hypot(p.x_m, p.y_m);
-    if (d >= best_d) continue;
+    if (std::abs(offsets[i] - median) > kOnLineM || d >= best_d) continue;
     for (const CellPlane& c : to.analysis.grid.cells) {
       if (!c.valid || p.x_m < c.x_min_m || p.x_m > c.x_max_m || p.y_m < c.y_min_m ||
           p.y_m > c.y_max_m)
@@ -69,7 +87,8 @@ std::vector<HiddenCableMarker> hidden_cable_markers(const MissionModel& m, int v
     const auto& cables = from.analysis.cables.cables;
     std::optional<Pixel> at;
     if (h.cable_index >= 0 && std::size_t(h.cable_index) < cables.size())
-      at = cable_pixel_in(from, *m.capture(view), cables[std::size_t(h.cable_index)]);
+      at = cable_pixel_in(from, *m.capture(view), cables[std::size_t(h.cable_index)],
+                          h.expected_orientation_deg);
     const Pixel through = at.value_or(Pixel{width / 2.0, height / 2.0});
     markers.push_back(
         {line_through(through.col, through.row, h.expected_orientation_deg, width, height),

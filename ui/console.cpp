@@ -9,11 +9,12 @@
 
 namespace nadir::ui {
 
-Console::Console(Mission& mission, ConsoleSetup setup)
+Console::Console(MissionControl& mission, ConsoleSetup setup)
     : mission_(mission), setup_(std::move(setup)) {}
 
 std::string Console::window_title() const {
-  return std::string("Nadir - ") + mission_state_name(mission_.model().state) + " - mission " +
+  return std::string(setup_.replay ? "Nadir replay - " : "Nadir - ") +
+         mission_state_name(mission_.model().state) + " - mission " +
          std::to_string(mission_.mission_id());
 }
 
@@ -59,6 +60,15 @@ void Console::apply(Action a) {
     case Action::ZoomIn: cam.zoom(0.9); break;
     case Action::ZoomOut: cam.zoom(1 / 0.9); break;
     case Action::ResetView: scene_.cloud_view().reset_view(); break;
+    case Action::PlayPause:
+      if (setup_.replay) setup_.replay->set_playing(!setup_.replay->playing());
+      break;
+    case Action::PreviousEvent:
+      if (setup_.replay) setup_.replay->previous_event();
+      break;
+    case Action::NextEvent:
+      if (setup_.replay) setup_.replay->next_event();
+      break;
   }
 }
 
@@ -88,15 +98,19 @@ void Console::drive() {
 
 void Console::frame(double now_s, std::span<const KeyPress> keys) {
   fps_.frame(now_s);
+  if (setup_.replay && last_frame_s_ >= 0) setup_.replay->advance(now_s - last_frame_s_);
+  last_frame_s_ = now_s;
   handle_keys(keys);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const Layout l =
-      compute_layout(display.x, display.y, AlarmStrip::desired_height(mission_.model(), settings_));
+  const Layout l = compute_layout(display.x, display.y,
+                                  AlarmStrip::desired_height(mission_.model(), settings_),
+                                  setup_.replay ? ReplayBar::kHeight : 0);
   alarms_.draw(mission_, l.alarms, settings_);
   mission_panel_.draw(mission_, l.mission);
   vehicle_panel_.draw(mission_.model(), l.vehicle);
   scene_.draw(mission_, l.scene, settings_);
   tracking_.draw(mission_.model(), l.tracking);
+  if (setup_.replay) replay_bar_.draw(*setup_.replay, setup_.archive_path, l.replay);
   status_.draw(mission_, setup_.archive_path, fps_.fps(), l.status);
   help_.draw(settings_.help, display.x, display.y);
 }

@@ -7,12 +7,14 @@
 #include <span>
 #include <string>
 
-#include "mission/mission.h"
+#include "db/replay_player.h"
+#include "mission/mission_control.h"
 #include "ui/alarm_strip.h"
 #include "ui/fps_counter.h"
 #include "ui/help_overlay.h"
 #include "ui/key_bindings.h"
 #include "ui/mission_panel.h"
+#include "ui/replay_bar.h"
 #include "ui/scene_view.h"
 #include "ui/status_bar.h"
 #include "ui/tracking_panel.h"
@@ -25,11 +27,14 @@ struct ConsoleSetup {
   std::string archive_path;
   // Drives the simulated robot (arrow keys); empty with real hardware.
   std::function<void(double forward_m_s, double turn_deg_s)> drive_robot;
+  // Supervisor mode: the recorded mission the console shows (the same one
+  // passed as MissionControl); null for a live mission.
+  ReplayPlayer* replay = nullptr;
 };
 
 class Console {
  public:
-  Console(Mission& mission, ConsoleSetup setup);
+  Console(MissionControl& mission, ConsoleSetup setup);
 
   // A key press (or repeat) as GLFW reported it. The frame loop collects
   // them in a key callback: ImGui 1.86 only keeps key state, and a press and
@@ -47,15 +52,18 @@ class Console {
   void apply(Action action);
   const ViewSettings& settings() const { return settings_; }
   double fps() const { return fps_.fps(); }
+  // Supervisor mode: the replay bar's "Mission list" was pressed.
+  bool back_to_list_requested() const { return replay_bar_.back_requested(); }
 
  private:
   void handle_keys(std::span<const KeyPress> keys);
   void drive();
 
-  Mission& mission_;
+  MissionControl& mission_;
   ConsoleSetup setup_;
   ViewSettings settings_;
   FpsCounter fps_;
+  double last_frame_s_ = -1;
   bool quit_ = false;
   double drive_forward_ = 0, drive_turn_ = 0;
 
@@ -66,6 +74,7 @@ class Console {
   TrackingPanel tracking_;
   HelpOverlay help_;
   StatusBar status_;
+  ReplayBar replay_bar_;
 };
 
 }  // namespace nadir::ui

@@ -18,7 +18,13 @@ std::optional<ConsoleOptions> parse_console_options(int argc, const char* const*
                  "Mission archive (SQLite); default $XDG_DATA_HOME/nadir/missions.db");
   app.add_option("--operator", o.operator_name, "Operator name stored with every decision")
       ->capture_default_str();
-  app.add_option("--replay", o.replay_db, "Open an archive as supervisor (not available yet)");
+  app.add_option("--replay", o.replay_db,
+                 "Supervisor mode: open this archive's mission list and replay a mission")
+      ->check(CLI::ExistingFile);
+  app.add_option("--mission", o.replay_mission, "With --replay: open this mission at once")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--at", o.replay_at_s, "With --mission: start the replay at this mission time (s)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--frames", o.frames, "Exit after N frames (tests and benchmarks)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--width", o.width, "Window width")->check(CLI::Range(320, 8192));

@@ -36,6 +36,10 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_Z, false, Action::ZoomIn, "Z / X", "zoom the 3D view in / out"},
     {GLFW_KEY_X, false, Action::ZoomOut, "", ""},
     {GLFW_KEY_0, false, Action::ResetView, "0", "reset the 3D view"},
+    {GLFW_KEY_SPACE, false, Action::PlayPause, "Space", "replay: play / pause"},
+    {GLFW_KEY_LEFT_BRACKET, false, Action::PreviousEvent, "[ / ]",
+     "replay: previous / next event"},
+    {GLFW_KEY_RIGHT_BRACKET, false, Action::NextEvent, "", ""},
 };
 
 constexpr HelpLine kExtra[] = {
@@ -46,6 +50,7 @@ constexpr HelpLine kExtra[] = {
     {"Right drag in 3D", "pan"},
     {"Wheel in 3D", "zoom"},
     {"Click an alarm", "acknowledge it"},
+    {"Drag the timeline", "replay: scrub to a moment"},
 };
 
 }  // namespace

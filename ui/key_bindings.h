@@ -35,6 +35,9 @@ enum class Action {
   ZoomIn,          // Z
   ZoomOut,         // X
   ResetView,       // 0
+  PlayPause,       // Space (replay)
+  PreviousEvent,   // [ (replay)
+  NextEvent,       // ] (replay)
 };
 
 struct KeyBinding {

@@ -9,10 +9,11 @@ struct Rect {
 };
 
 struct Layout {
-  Rect alarms, mission, vehicle, scene, tracking, status;
+  Rect alarms, mission, vehicle, scene, tracking, replay, status;
 };
 
-// alarm_height: the strip's current height (it grows when expanded).
-Layout compute_layout(float width, float height, float alarm_height);
+// alarm_height: the strip's current height (it grows when expanded);
+// replay_height: the replay timeline above the status bar (0: none).
+Layout compute_layout(float width, float height, float alarm_height, float replay_height = 0);
 
 }  // namespace nadir::ui

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "mission/mission.h"
 #include "mission/step_guidance.h"
 #include "ui/step_list.h"
 #include "ui/style.h"
@@ -20,14 +21,14 @@ const char* spinner(double t_s) {
 
 }  // namespace
 
-bool MissionPanel::primary(Mission& mission) {
+bool MissionPanel::primary(MissionControl& mission) {
   const StepGuidance g = step_guidance(mission.model());
   return !g.primary_label.empty() && g.primary_enabled && mission.confirm();
 }
 
 void MissionPanel::close_dialogs() { abort_open_ = override_open_ = false; }
 
-void MissionPanel::draw(Mission& mission, const Rect& r) {
+void MissionPanel::draw(MissionControl& mission, const Rect& r) {
   begin_panel("Mission", r);
   const MissionModel& m = mission.model();
   for (const StepItem& s : step_list(m)) {
@@ -57,6 +58,11 @@ void MissionPanel::draw(Mission& mission, const Rect& r) {
   ImGui::PopTextWrapPos();
   ImGui::Spacing();
 
+  if (!mission.live()) {
+    ImGui::TextColored(kDimText, "Replay: read-only, as the operator saw it.");
+    ImGui::End();
+    return;
+  }
   const float w = ImGui::GetContentRegionAvail().x;
   if (!g.primary_label.empty()) {
     ImGui::BeginDisabled(!g.primary_enabled);
@@ -77,7 +83,7 @@ void MissionPanel::draw(Mission& mission, const Rect& r) {
   ImGui::End();
 }
 
-void MissionPanel::draw_dialogs(Mission& mission) {
+void MissionPanel::draw_dialogs(MissionControl& mission) {
   if (open_abort_) {
     ImGui::OpenPopup("Abort mission?");
     abort_reason_.clear();

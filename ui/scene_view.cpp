@@ -45,7 +45,7 @@ int robot_cell_index(const MissionModel& m, const PlaneGrid& g) {
 
 }  // namespace
 
-void SceneView::draw(Mission& mission, const Rect& r, ViewSettings& s) {
+void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
   begin_panel("Scene", r);
   const MissionModel& m = mission.model();
   // Mode and capture selectors, for the mouse; keys 2/3/5 and V do the same.
@@ -116,7 +116,7 @@ void SceneView::draw(Mission& mission, const Rect& r, ViewSettings& s) {
   ImGui::End();
 }
 
-void SceneView::draw_capture(Mission& mission, const CaptureOutcome& c, float width,
+void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, float width,
                              float height) {
   const MissionModel& m = mission.model();
   const int view = c.capture_index;

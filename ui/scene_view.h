@@ -3,7 +3,7 @@
 // was expected, the chosen site and the robot; the 3D view beside or instead.
 #pragma once
 
-#include "mission/mission.h"
+#include "mission/mission_control.h"
 #include "ui/cloud_view_3d.h"
 #include "ui/layout.h"
 #include "ui/texture.h"
@@ -13,11 +13,11 @@ namespace nadir::ui {
 
 class SceneView {
  public:
-  void draw(Mission& mission, const Rect& r, ViewSettings& settings);
+  void draw(MissionControl& mission, const Rect& r, ViewSettings& settings);
   CloudView3D& cloud_view() { return cloud_view_; }
 
  private:
-  void draw_capture(Mission& mission, const CaptureOutcome& capture, float width, float height);
+  void draw_capture(MissionControl& mission, const CaptureOutcome& capture, float width, float height);
 
   struct OverlayImage {
     const CaptureOutcome* of = nullptr;

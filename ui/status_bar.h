@@ -4,14 +4,14 @@
 
 #include <string>
 
-#include "mission/mission.h"
+#include "mission/mission_control.h"
 #include "ui/layout.h"
 
 namespace nadir::ui {
 
 class StatusBar {
  public:
-  void draw(Mission& mission, const std::string& archive_path, double fps, const Rect& r);
+  void draw(MissionControl& mission, const std::string& archive_path, double fps, const Rect& r);
 };
 
 }  // namespace nadir::ui

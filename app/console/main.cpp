@@ -1,6 +1,6 @@
 // nadir: the operator console. Opens the GLFW window, runs the plain frame
 // loop (poll events, update the mission, draw the views, render) over the
-// simulated devices and the mission archive.
+// simulated devices and the mission archive, or replays an archived mission.
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -23,6 +23,7 @@
 #include "ui/console.h"
 #include "ui/console_options.h"
 #include "ui/style.h"
+#include "ui/supervisor.h"
 
 namespace {
 
@@ -47,34 +48,113 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
 
 void glfw_error(int code, const char* text) { std::fprintf(stderr, "nadir: GLFW %d: %s\n", code, text); }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace nadir;
-  int exit_code = 0;
-  const auto options = ui::parse_console_options(argc, argv, exit_code);
-  if (!options) return exit_code;
-  if (!options->replay_db.empty()) {
-    std::fprintf(stderr,
-                 "nadir: --replay (supervisor mode) is not available in this build yet; use "
-                 "nadir-cli replay --db %s --mission ID\n",
-                 options->replay_db.c_str());
-    return 2;
+// The window with its ImGui context; torn down in reverse order.
+class Window {
+ public:
+  // Null (and the reason printed) when no OpenGL 3.3 window can be opened.
+  static std::unique_ptr<Window> open(int width, int height) {
+    glfwSetErrorCallback(glfw_error);
+    if (!glfwInit()) return nullptr;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* w = glfwCreateWindow(width, height, "Nadir", nullptr, nullptr);
+    if (!w) {
+      glfwTerminate();
+      return nullptr;
+    }
+    glfwMakeContextCurrent(w);
+    glfwSwapInterval(0);  // paced by the loop itself (no vsync under Xvfb)
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+    nadir::ui::apply_console_style(16);
+    // Installed first: ImGui's backend chains to it.
+    glfwSetKeyCallback(w, on_key);
+    ImGui_ImplGlfw_InitForOpenGL(w, true);
+    ImGui_ImplOpenGL3_Init("#version 330");
+    return std::unique_ptr<Window>(new Window(w));
   }
+  ~Window() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+
+  // The plain frame loop: poll, update, draw, render, sleep to the cap.
+  // `screen` has frame(now_s, keys), window_title() and quit_requested().
+  template <class Screen, class Update>
+  void run(Screen& screen, Update update, int max_frames) {
+    std::string title;
+    long frame = 0;
+    auto next_frame = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window_) && !screen.quit_requested()) {
+      glfwPollEvents();
+      update();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      screen.frame(glfwGetTime(), g_key_presses);
+      g_key_presses.clear();
+      ImGui::Render();
+      if (const std::string t = screen.window_title(); t != title) {
+        title = t;
+        glfwSetWindowTitle(window_, title.c_str());
+      }
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window_, &w, &h);
+      glViewport(0, 0, w, h);
+      glClearColor(0.1f, 0.1f, 0.12f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glfwSwapBuffers(window_);
+      if (max_frames > 0 && ++frame >= max_frames) break;
+      next_frame += std::chrono::microseconds(long(1e6 / kFrameRateCap));
+      const auto now = std::chrono::steady_clock::now();
+      if (next_frame > now) std::this_thread::sleep_until(next_frame);
+      else next_frame = now;  // late: do not try to catch up
+    }
+  }
+
+ private:
+  explicit Window(GLFWwindow* w) : window_(w) {}
+  GLFWwindow* window_;
+};
+
+bool has_display() {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if ((!display || !*display) && (!wayland || !*wayland)) return no_display("DISPLAY is not set");
+  return (display && *display) || (wayland && *wayland);
+}
 
+int run_supervisor(const nadir::ui::ConsoleOptions& options) {
+  auto window = Window::open(options.width, options.height);
+  if (!window) return no_display("no OpenGL 3.3 window could be created");
+  nadir::ui::SupervisorSetup setup{options.replay_db, std::nullopt, options.replay_at_s};
+  if (options.replay_mission > 0) setup.mission_id = options.replay_mission;
+  auto supervisor = std::make_unique<nadir::ui::Supervisor>(setup);
+  window->run(*supervisor, [] {}, options.frames);
+  std::fprintf(stderr, "nadir: %s, %.0f FPS; archive %s\n", supervisor->window_title().c_str(),
+               supervisor->fps(), options.replay_db.c_str());
+  supervisor.reset();  // GL objects go before the context
+  return 0;
+}
+
+int run_operator(const nadir::ui::ConsoleOptions& options) {
+  using namespace nadir;
   // Devices and archive before the window: their errors are plain messages.
-  auto sim = SimDevices::create({options->scene, options->seed, false});
+  auto sim = SimDevices::create({options.scene, options.seed, false});
   if (!sim) {
-    std::fprintf(stderr, "nadir: scene %s: %s\n", options->scene.c_str(), sim.error().message.c_str());
+    std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(), sim.error().message.c_str());
     return 2;
   }
-  const std::string archive = options->db_path.empty()
+  const std::string archive = options.db_path.empty()
                                   ? ui::default_archive_path(std::getenv("XDG_DATA_HOME"),
                                                              std::getenv("HOME"))
-                                  : options->db_path;
+                                  : options.db_path;
   std::error_code ec;
   if (const auto dir = std::filesystem::path(archive).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir, ec);
@@ -83,40 +163,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "nadir: %s\n", store.error().message.c_str());
     return 2;
   }
-
-  glfwSetErrorCallback(glfw_error);
-  if (!glfwInit()) return no_display("cannot open the display");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(options->width, options->height, "Nadir", nullptr, nullptr);
-  if (!window) {
-    glfwTerminate();
-    return no_display("no OpenGL 3.3 window could be created");
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(0);  // paced by the loop itself (no vsync under Xvfb)
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
-  ui::apply_console_style(16);
-  // Installed first: ImGui's backend chains to it.
-  glfwSetKeyCallback(window, on_key);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330");
+  auto window = Window::open(options.width, options.height);
+  if (!window) return no_display("no OpenGL 3.3 window could be created");
 
   SteadyClock clock;
   MissionConfig config;
-  config.operator_name = options->operator_name;
+  config.operator_name = options.operator_name;
   auto mission = std::make_unique<Mission>((*sim)->devices(), **store, clock, config,
                                            /*synchronous_work=*/false);
   MissionInfo info;
-  info.name = "console " + options->scene + " seed " + std::to_string(options->seed);
-  info.operator_name = options->operator_name;
-  info.scene = options->scene;
-  info.seed = options->seed;
+  info.name = "console " + options.scene + " seed " + std::to_string(options.seed);
+  info.operator_name = options.operator_name;
+  info.scene = options.scene;
+  info.seed = options.seed;
   info.config_json = nlohmann::json{{"analysis", analysis_params_to_json(config.analysis)},
                                     {"rotation_deg", config.rotation_deg},
                                     {"scene", nlohmann::json::parse((*sim)->scene_json())}}
@@ -125,54 +184,31 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "nadir: %s: %s\n", archive.c_str(), s.error().message.c_str());
     return 2;
   }
+  std::fprintf(stderr, "nadir: recording mission %lld in %s\n",
+               static_cast<long long>(mission->mission_id()), archive.c_str());
   SimDevices* devices = sim->get();
   auto console = std::make_unique<ui::Console>(
-      *mission, ui::ConsoleSetup{archive, [devices](double forward_m_s, double turn_deg_s) {
+      *mission, ui::ConsoleSetup{archive,
+                                 [devices](double forward_m_s, double turn_deg_s) {
                                    devices->drive_robot(forward_m_s, turn_deg_s);
-                                 }});
-
-  std::string title;
-  long frame = 0;
-  auto next_frame = std::chrono::steady_clock::now();
-  while (!glfwWindowShouldClose(window) && !console->quit_requested()) {
-    glfwPollEvents();
-    mission->update();
-
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    console->frame(glfwGetTime(), g_key_presses);
-    g_key_presses.clear();
-    ImGui::Render();
-
-    if (const std::string t = console->window_title(); t != title) {
-      title = t;
-      glfwSetWindowTitle(window, title.c_str());
-    }
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window, &w, &h);
-    glViewport(0, 0, w, h);
-    glClearColor(0.1f, 0.1f, 0.12f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glfwSwapBuffers(window);
-
-    if (options->frames > 0 && ++frame >= options->frames) break;
-    next_frame += std::chrono::microseconds(long(1e6 / kFrameRateCap));
-    const auto now = std::chrono::steady_clock::now();
-    if (next_frame > now) std::this_thread::sleep_until(next_frame);
-    else next_frame = now;  // late: do not try to catch up
-  }
+                                 },
+                                 nullptr});
+  window->run(*console, [&] { mission->update(); }, options.frames);
   std::fprintf(stderr, "nadir: %s at %s, %.0f FPS; archive %s\n", console->window_title().c_str(),
                mission_state_name(mission->model().state), console->fps(), archive.c_str());
 
   console.reset();  // GL objects go before the context
   mission.reset();  // waits for background work
   if (Status s = (*store)->flush(); !s) std::fprintf(stderr, "nadir: %s\n", s.error().message.c_str());
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code = 0;
+  const auto options = nadir::ui::parse_console_options(argc, argv, exit_code);
+  if (!options) return exit_code;
+  if (!has_display()) return no_display("DISPLAY is not set");
+  return options->replay_db.empty() ? run_operator(*options) : run_supervisor(*options);
 }

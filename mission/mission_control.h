@@ -1,0 +1,34 @@
+// MissionControl: what the console needs of a mission: the model to draw and
+// the operator's commands. A live Mission and a recorded mission being
+// replayed both provide it, so the views are the same for operator and
+// supervisor (a replay refuses every command: it is read-only).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "mission/mission_model.h"
+
+namespace nadir {
+
+class MissionControl {
+ public:
+  virtual ~MissionControl() = default;
+
+  virtual const MissionModel& model() const = 0;
+  virtual std::int64_t mission_id() const = 0;
+  // False for a recorded mission: the commands below are refused (false).
+  virtual bool live() const = 0;
+  // The archive's last write error ("" when writes are fine).
+  virtual std::string store_error() const = 0;
+
+  // Operator commands; false when they do not apply now.
+  virtual bool confirm() = 0;  // the primary action of the current step (Enter)
+  virtual bool choose_cell(int row, int col) = 0;
+  virtual bool override_site(const std::string& reason) = 0;
+  virtual bool acknowledge(int alarm_id) = 0;
+  virtual bool acknowledge_all() = 0;
+  virtual bool abort(const std::string& reason) = 0;
+};
+
+}  // namespace nadir
