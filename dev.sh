@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Nadir's one entry point for developers and CI:
-#   ./dev.sh run    install missing Debian packages, build, run the main job
+#   ./dev.sh run    install missing Debian packages, build, start the console
 #   ./dev.sh test   install missing Debian packages, build, run every test
 #   ./dev.sh deps | build | fuzz   the single steps
 set -euo pipefail
@@ -50,11 +50,12 @@ fuzz() {
   done
 }
 
+# The console on the default simulated mission (extra arguments go to it,
+# e.g. ./dev.sh run --seed 4 or ./dev.sh run --replay ~/.local/share/nadir/missions.db).
 run() {
   deps
   build
-  ./build/bin/nadir-cli analyze assets/clouds/sample_mission.ppm --overlay build/sample_overlay.png
-  echo "overlay written to build/sample_overlay.png"
+  exec ./build/bin/nadir "$@"
 }
 
 test_all() {
@@ -65,7 +66,7 @@ test_all() {
 }
 
 case "${1:-}" in
-  run) run ;;
+  run) shift; run "$@" ;;
   test) test_all ;;
   deps) deps ;;
   build) deps; build ;;

@@ -7,9 +7,12 @@ namespace nadir {
 
 const char* alarm_severity_name(AlarmSeverity severity) {
   switch (severity) {
-    case AlarmSeverity::Warning: return "warning";
-    case AlarmSeverity::Caution: return "caution";
-    case AlarmSeverity::Advisory: return "advisory";
+    case AlarmSeverity::Warning:
+      return "warning";
+    case AlarmSeverity::Caution:
+      return "caution";
+    case AlarmSeverity::Advisory:
+      return "advisory";
   }
   return "caution";
 }

@@ -10,7 +10,9 @@ void AutoOperator::act() {
   const MissionModel& m = mission_.model();
   acknowledge_read_alarms();
   switch (m.state) {
-    case MissionState::Idle: mission_.start(); break;
+    case MissionState::Idle:
+      mission_.start();
+      break;
     case MissionState::Capture1:
     case MissionState::Capture2:
     case MissionState::Rotate:
@@ -23,8 +25,11 @@ void AutoOperator::act() {
         mission_.accept_site();
       }
       break;
-    case MissionState::Track: drive_along_path(); break;
-    default: break;
+    case MissionState::Track:
+      drive_along_path();
+      break;
+    default:
+      break;
   }
 }
 

@@ -51,7 +51,8 @@ struct Mission::CaptureWork {
 std::vector<std::string> site_blockers(const MissionModel& m) {
   std::vector<std::string> blockers;
   if (!m.capture(1) || !m.capture(2)) blockers.push_back("both captures must be analysed first");
-  if (m.site.row < 0) blockers.push_back("no site chosen");
+  if (m.site.row < 0)
+    blockers.push_back("no site chosen");
   else if (!m.site.inside_largest_region)
     blockers.push_back("the chosen cell is outside the largest traversable region");
   for (const Alarm* a : m.alarms.unacknowledged())
@@ -124,8 +125,12 @@ bool Mission::fire(Trigger trigger, const std::string& why) {
 void Mission::enter(MissionState state) {
   state_entered_s_ = now_s();
   switch (state) {
-    case MissionState::Capture1: start_capture(1); break;
-    case MissionState::Capture2: start_capture(2); break;
+    case MissionState::Capture1:
+      start_capture(1);
+      break;
+    case MissionState::Capture2:
+      start_capture(2);
+      break;
     case MissionState::Rotate: {
       model_.rotation_target_yaw_deg = wrap_deg(model_.vehicle.pose.yaw_deg + config_.rotation_deg);
       devices_.vehicle->command_yaw(model_.rotation_target_yaw_deg);
@@ -133,8 +138,12 @@ void Mission::enter(MissionState state) {
       yaw_timed_out_ = false;
       break;
     }
-    case MissionState::ChooseSite: on_captures_complete(); break;
-    case MissionState::Lower: start_lowering(); break;
+    case MissionState::ChooseSite:
+      on_captures_complete();
+      break;
+    case MissionState::Lower:
+      start_lowering();
+      break;
     case MissionState::Track:
       last_detection_s_ = now_s();
       robot_cell_ = -1;
@@ -145,7 +154,8 @@ void Mission::enter(MissionState state) {
       store_.end_mission(mission_id_, state == MissionState::Done ? "completed" : "aborted",
                          wall_time_utc_now());
       break;
-    case MissionState::Idle: break;
+    case MissionState::Idle:
+      break;
   }
 }
 
@@ -159,7 +169,8 @@ bool Mission::start() {
 
 bool Mission::confirm() {
   switch (model_.state) {
-    case MissionState::Idle: return start();
+    case MissionState::Idle:
+      return start();
     case MissionState::Capture1:
     case MissionState::Capture2:
       if (!capture_failed_) return false;
@@ -171,9 +182,12 @@ bool Mission::confirm() {
       record(EventKind::Decision, config_.operator_name + " re-commanded the rotation");
       enter(MissionState::Rotate);
       return true;
-    case MissionState::ChooseSite: return accept_site();
-    case MissionState::Track: return finish();
-    default: return false;
+    case MissionState::ChooseSite:
+      return accept_site();
+    case MissionState::Track:
+      return finish();
+    default:
+      return false;
   }
 }
 
@@ -186,8 +200,8 @@ bool Mission::choose_cell(int row, int col) {
   const std::size_t i = std::size_t(row * c->analysis.grid.cols + col);
   const int largest = t.largest_region >= 0 ? t.regions[std::size_t(t.largest_region)].id : -2;
   const SiteRecommendation& r = model_.recommended_site;
-  model_.site = {row, col, r.found && r.row == row && r.col == col,
-                 t.region_of_cell[i] == largest, 0};
+  model_.site = {row, col, r.found && r.row == row && r.col == col, t.region_of_cell[i] == largest,
+                 0};
   if (model_.site.recommended) model_.site.clearance_m = r.clearance_m;
   const nlohmann::json data = {{"row", row},
                                {"col", col},
@@ -221,8 +235,10 @@ bool Mission::override_site(const std::string& reason) {
     return false;
   const auto blockers = site_blockers(model_);
   if (blockers.empty()) return accept_site();
-  const nlohmann::json data = {{"reason", reason}, {"overridden", blockers},
-                               {"row", model_.site.row}, {"col", model_.site.col}};
+  const nlohmann::json data = {{"reason", reason},
+                               {"overridden", blockers},
+                               {"row", model_.site.row},
+                               {"col", model_.site.col}};
   record(EventKind::Override, config_.operator_name + " overrode: " + reason, data.dump());
   return fire(Trigger::SiteOverridden, "Lowering the robot (override)");
 }
@@ -266,10 +282,17 @@ void Mission::update() {
   model_.t_s = now_s();
   collect_capture();
   switch (model_.state) {
-    case MissionState::Rotate: update_rotate(); break;
-    case MissionState::Lower: update_lower(); break;
-    case MissionState::Track: update_track(); break;
-    default: break;
+    case MissionState::Rotate:
+      update_rotate();
+      break;
+    case MissionState::Lower:
+      update_lower();
+      break;
+    case MissionState::Track:
+      update_track();
+      break;
+    default:
+      break;
   }
 }
 
@@ -292,15 +315,16 @@ void Mission::start_capture(int index) {
     r.outcome.capture = std::move(capture).value();
     r.outcome.analysis = analyze_cloud(r.outcome.capture.cloud, params);
     const StereoCapture& c = r.outcome.capture;
-    r.capture_record = {index, t_s, wall_time_utc_now(), c.pose, encode_png(c.left_bgr),
-                        encode_png(c.right_bgr), {}};
+    r.capture_record = {
+        index, t_s, wall_time_utc_now(), c.pose, encode_png(c.left_bgr), encode_png(c.right_bgr),
+        {}};
     const std::string ply = format_ply_cloud(c.cloud, PlyEncoding::BinaryLittleEndian);
     r.capture_record.cloud_blob.assign(ply.begin(), ply.end());
-    r.analysis_record = {index, t_s, analysis_params_to_json(params).dump(),
-                         site_analysis_to_json(r.outcome.analysis, c.cloud,
-                                               {"capture " + std::to_string(index), "stereo"},
-                                               params)
-                             .dump()};
+    r.analysis_record = {
+        index, t_s, analysis_params_to_json(params).dump(),
+        site_analysis_to_json(r.outcome.analysis, c.cloud,
+                              {"capture " + std::to_string(index), "stereo"}, params)
+            .dump()};
     return r;
   };
   capture_work_->result =
@@ -328,17 +352,18 @@ void Mission::collect_capture() {
                                {"cables", a.cables.cables.size()},
                                {"site_found", a.site.found}};
   record(EventKind::Note,
-         "Capture " + std::to_string(index) + " analysed: " +
-             std::to_string(a.cables.cables.size()) + " cable(s) seen",
+         "Capture " + std::to_string(index) +
+             " analysed: " + std::to_string(a.cables.cables.size()) + " cable(s) seen",
          data.dump());
   model_.captures[index - 1] =
       std::make_shared<const CaptureOutcome>(std::move(result).value().outcome);
-  fire(Trigger::CaptureAnalysed, index == 1 ? "Rotating the UAV for the second view"
-                                            : "Choose the deployment site");
+  fire(Trigger::CaptureAnalysed,
+       index == 1 ? "Rotating the UAV for the second view" : "Choose the deployment site");
 }
 
 void Mission::update_rotate() {
-  const double error = std::abs(wrap_deg(model_.vehicle.pose.yaw_deg - model_.rotation_target_yaw_deg));
+  const double error =
+      std::abs(wrap_deg(model_.vehicle.pose.yaw_deg - model_.rotation_target_yaw_deg));
   if (error <= config_.yaw_tolerance_deg) {
     if (yaw_within_since_s_ < 0) yaw_within_since_s_ = now_s();
     if (now_s() - yaw_within_since_s_ >= config_.yaw_settle_s) {
@@ -366,8 +391,8 @@ void Mission::on_captures_complete() {
   model_.measured_rotation_deg = image_rotation_from_yaw_change_deg(yaw_change);
   CableMatchParams match = config_.analysis.matching;
   match.expected_rotation_deg = model_.measured_rotation_deg;
-  model_.cable_views = compare_cable_views(first->analysis.cables.cables,
-                                           second->analysis.cables.cables, match);
+  model_.cable_views =
+      compare_cable_views(first->analysis.cables.cables, second->analysis.cables.cables, match);
   model_.recommended_site = recommend_site_across_views(*first, *second, *model_.cable_views);
   for (const HiddenCable& h : model_.cable_views->hidden) {
     char text[200];

@@ -13,9 +13,9 @@ struct MissionConfig {
   // Yaw change commanded between the captures. A cable parallel to the
   // stereo baseline is invisible to stereo; 45 deg turns it well away.
   double rotation_deg = 45;
-  double yaw_tolerance_deg = 2;  // "reached" when the yaw is this close...
-  double yaw_settle_s = 0.5;     // ...for this long (sway must not fake it)
-  double yaw_timeout_s = 20;     // then the operator is asked to retry or override
+  double yaw_tolerance_deg = 2;    // "reached" when the yaw is this close...
+  double yaw_settle_s = 0.5;       // ...for this long (sway must not fake it)
+  double yaw_timeout_s = 20;       // then the operator is asked to retry or override
   double site_tolerance_m = 0.08;  // hover this close over the site before lowering
   double lower_timeout_s = 120;    // no touch-down by then: caution
   double track_lost_after_s = 2.0;

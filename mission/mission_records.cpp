@@ -5,12 +5,18 @@ namespace nadir {
 
 const char* event_kind_name(EventKind kind) {
   switch (kind) {
-    case EventKind::Transition: return "transition";
-    case EventKind::Alarm: return "alarm";
-    case EventKind::Acknowledge: return "acknowledge";
-    case EventKind::Decision: return "decision";
-    case EventKind::Override: return "override";
-    case EventKind::Note: return "note";
+    case EventKind::Transition:
+      return "transition";
+    case EventKind::Alarm:
+      return "alarm";
+    case EventKind::Acknowledge:
+      return "acknowledge";
+    case EventKind::Decision:
+      return "decision";
+    case EventKind::Override:
+      return "override";
+    case EventKind::Note:
+      return "note";
   }
   return "note";
 }

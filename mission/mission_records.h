@@ -16,7 +16,7 @@ namespace nadir {
 struct MissionInfo {
   std::string name;
   std::string operator_name;
-  std::string scene;          // scene name or file, or "hardware"
+  std::string scene;  // scene name or file, or "hardware"
   std::uint64_t seed = 0;
   std::string config_json;    // every parameter the mission ran with
   std::string wall_time_utc;  // start
@@ -69,9 +69,9 @@ struct TrackSampleRecord {
   double t_s = 0;
   bool detected = false;
   double range_m = 0;
-  double offset_x_m = 0, offset_y_m = 0;  // camera frame, metres
-  double north_m = 0, east_m = 0;         // level, north-aligned frame
-  int cell_row = -1, cell_col = -1;       // robot's terrain cell, -1 = unknown
+  double offset_x_m = 0, offset_y_m = 0;           // camera frame, metres
+  double north_m = 0, east_m = 0;                  // level, north-aligned frame
+  int cell_row = -1, cell_col = -1;                // robot's terrain cell, -1 = unknown
   double command_north_m = 0, command_east_m = 0;  // centering command
 };
 

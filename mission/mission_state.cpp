@@ -17,15 +17,24 @@ bool is_terminal(MissionState state) {
 
 const char* mission_state_name(MissionState state) {
   switch (state) {
-    case MissionState::Idle: return "Idle";
-    case MissionState::Capture1: return "Capture1";
-    case MissionState::Rotate: return "Rotate";
-    case MissionState::Capture2: return "Capture2";
-    case MissionState::ChooseSite: return "ChooseSite";
-    case MissionState::Lower: return "Lower";
-    case MissionState::Track: return "Track";
-    case MissionState::Done: return "Done";
-    case MissionState::Aborted: return "Aborted";
+    case MissionState::Idle:
+      return "Idle";
+    case MissionState::Capture1:
+      return "Capture1";
+    case MissionState::Rotate:
+      return "Rotate";
+    case MissionState::Capture2:
+      return "Capture2";
+    case MissionState::ChooseSite:
+      return "ChooseSite";
+    case MissionState::Lower:
+      return "Lower";
+    case MissionState::Track:
+      return "Track";
+    case MissionState::Done:
+      return "Done";
+    case MissionState::Aborted:
+      return "Aborted";
   }
   return "Idle";
 }

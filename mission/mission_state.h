@@ -6,7 +6,17 @@
 
 namespace nadir {
 
-enum class MissionState { Idle, Capture1, Rotate, Capture2, ChooseSite, Lower, Track, Done, Aborted };
+enum class MissionState {
+  Idle,
+  Capture1,
+  Rotate,
+  Capture2,
+  ChooseSite,
+  Lower,
+  Track,
+  Done,
+  Aborted
+};
 
 // What moves the mission from one state to the next.
 enum class Trigger {

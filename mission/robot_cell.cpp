@@ -1,6 +1,7 @@
 // Robot-to-cell mapping and unsafe-move wording.
 #include "mission/robot_cell.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -46,6 +47,16 @@ RobotCell locate_robot_cell(const CaptureOutcome& capture, const VehiclePoseReco
   return cell;
 }
 
+namespace {
+
+bool has_dropoff(const Traversability& t, int a, int b) {
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  return std::any_of(t.dropoffs.begin(), t.dropoffs.end(),
+                     [&](const DropOff& d) { return d.cell_a == lo && d.cell_b == hi; });
+}
+
+}  // namespace
+
 std::string unsafe_moves_text(const SiteAnalysis& a, int row, int col) {
   const PlaneGrid& g = a.grid;
   const Traversability& t = a.traversability;
@@ -65,10 +76,15 @@ std::string unsafe_moves_text(const SiteAnalysis& a, int row, int col) {
     if (m.ok) continue;
     const int r = row + m.dr, c = col + m.dc;
     std::string why;
-    if (r < 0 || c < 0 || r >= g.rows || c >= g.cols) why = "leaves the analysed area";
-    else if (!t.acceptable[std::size_t(r * g.cols + c)]) why = "enters unacceptable terrain";
-    else if (!t.acceptable[i]) why = "starts from unacceptable terrain";
-    else why = "crosses a drop-off";
+    if (r < 0 || c < 0 || r >= g.rows || c >= g.cols)
+      why = "leaves the analysed area";
+    else if (!t.acceptable[std::size_t(r * g.cols + c)])
+      why = "enters unacceptable terrain";
+    else if (!t.acceptable[i])
+      why = "starts from unacceptable terrain";
+    else
+      why = has_dropoff(t, int(i), r * g.cols + c) ? "crosses a drop-off"
+                                                   : "changes slope too sharply";
     text += (text.empty() ? "" : "; ") + std::string("moving ") + m.name + " " + why;
   }
   if (text.empty()) return text;

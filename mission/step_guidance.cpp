@@ -41,9 +41,10 @@ StepGuidance site_guidance(const MissionModel& m) {
   g.title = "4. Choose site";
   g.blocking = site_blockers(m);
   if (m.site.row >= 0)
-    g.instruction = "Site: cell (" + std::to_string(m.site.row) + ", " + std::to_string(m.site.col) +
-                    ")" + (m.site.recommended ? format(", recommended, %.2f m clear", m.site.clearance_m)
-                                              : std::string(", chosen by you")) +
+    g.instruction = "Site: cell (" + std::to_string(m.site.row) + ", " +
+                    std::to_string(m.site.col) + ")" +
+                    (m.site.recommended ? format(", recommended, %.2f m clear", m.site.clearance_m)
+                                        : std::string(", chosen by you")) +
                     ". Accept it, or click another cell.";
   else
     g.instruction = "No site recommended. Click a cell of the largest traversable region.";
@@ -60,10 +61,16 @@ StepGuidance step_guidance(const MissionModel& m) {
   StepGuidance g;
   switch (m.state) {
     case MissionState::Idle:
-      g = {"Start", "Hover over the survey area, then start the mission.", {},
-           "Capture a stereo view of the terrain", "Start mission", true};
+      g = {"Start",
+           "Hover over the survey area, then start the mission.",
+           {},
+           "Capture a stereo view of the terrain",
+           "Start mission",
+           true};
       break;
-    case MissionState::Capture1: g = capture_guidance(m, 1); break;
+    case MissionState::Capture1:
+      g = capture_guidance(m, 1);
+      break;
     case MissionState::Rotate:
       g.title = "2. Rotate";
       g.instruction = format("Rotating: yaw %.1f deg, commanded %.1f deg.", m.vehicle.pose.yaw_deg,
@@ -75,8 +82,12 @@ StepGuidance step_guidance(const MissionModel& m) {
       }
       g.next = "Recapture from the new heading";
       break;
-    case MissionState::Capture2: g = capture_guidance(m, 2); break;
-    case MissionState::ChooseSite: g = site_guidance(m); break;
+    case MissionState::Capture2:
+      g = capture_guidance(m, 2);
+      break;
+    case MissionState::ChooseSite:
+      g = site_guidance(m);
+      break;
     case MissionState::Lower:
       g.title = "5. Lower";
       g.instruction = format("Lowering the robot: %.2f m of tether out, altitude %.2f m.",
@@ -85,11 +96,11 @@ StepGuidance step_guidance(const MissionModel& m) {
       break;
     case MissionState::Track:
       g.title = "6. Track";
-      g.instruction = m.track.empty() || !m.track.back().detected
-                          ? std::string("Looking for the robot's marker.")
-                          : format("Robot at %.2f m, offset %.2f m. Keep it in view.",
-                                   m.track.back().range_m,
-                                   std::hypot(m.track.back().north_m, m.track.back().east_m));
+      g.instruction =
+          m.track.empty() || !m.track.back().detected
+              ? std::string("Looking for the robot's marker.")
+              : format("Robot at %.2f m, offset %.2f m. Keep it in view.", m.track.back().range_m,
+                       std::hypot(m.track.back().north_m, m.track.back().east_m));
       g.next = "Finish the mission";
       g.primary_label = "Finish mission";
       g.primary_enabled = true;

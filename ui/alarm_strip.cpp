@@ -71,10 +71,9 @@ void AlarmStrip::draw(MissionControl& mission, const Rect& r, ViewSettings& sett
   }
   if (settings.alarm_history) {
     for (const Alarm* a : history) {
-      ImGui::TextColored(kDimText, "ack %s by %s: %s  %s",
-                         format_mission_time(a->acknowledged_t_s).c_str(),
-                         a->acknowledged_by.c_str(), severity_label(a->severity).c_str(),
-                         alarm_label(*a).c_str());
+      ImGui::TextColored(
+          kDimText, "ack %s by %s: %s  %s", format_mission_time(a->acknowledged_t_s).c_str(),
+          a->acknowledged_by.c_str(), severity_label(a->severity).c_str(), alarm_label(*a).c_str());
     }
   }
   if (acknowledge >= 0) mission.acknowledge(acknowledge);

@@ -15,8 +15,8 @@ struct ImageSegment {
 
 // The line through (centre_col, centre_row) at orientation_deg (from +col
 // toward +row, as Cable::orientation_deg), clipped to a width x height image.
-ImageSegment line_through(double centre_col, double centre_row, double orientation_deg,
-                          int width, int height);
+ImageSegment line_through(double centre_col, double centre_row, double orientation_deg, int width,
+                          int height);
 
 struct HiddenCableMarker {
   ImageSegment segment;

@@ -10,11 +10,16 @@ namespace nadir::ui {
 
 const char* cell_coloring_name(CellColoring c) {
   switch (c) {
-    case CellColoring::Slope: return "slope";
-    case CellColoring::NeighborAngle: return "neighbour angle";
-    case CellColoring::Acceptability: return "acceptability";
-    case CellColoring::Kurtosis: return "kurtosis";
-    case CellColoring::Traversability: return "traversability";
+    case CellColoring::Slope:
+      return "slope";
+    case CellColoring::NeighborAngle:
+      return "neighbour angle";
+    case CellColoring::Acceptability:
+      return "acceptability";
+    case CellColoring::Kurtosis:
+      return "kurtosis";
+    case CellColoring::Traversability:
+      return "traversability";
   }
   return "?";
 }
@@ -41,11 +46,12 @@ Rgb cell_color(const SiteAnalysis& a, int i, CellColoring coloring) {
   const double limit = t.slope_limit_deg > 0 ? t.slope_limit_deg : 10;
   const bool acceptable = std::size_t(i) < t.acceptable.size() && t.acceptable[std::size_t(i)];
   switch (coloring) {
-    case CellColoring::Slope: return ramp(c.slope_deg / (2 * limit));
-    case CellColoring::NeighborAngle: return ramp(c.neighbor_angle_deg / (2 * limit));
+    case CellColoring::Slope:
+      return ramp(c.slope_deg / (2 * limit));
+    case CellColoring::NeighborAngle:
+      return ramp(c.neighbor_angle_deg / (2 * limit));
     case CellColoring::Acceptability:
-      return rgb_from_bgr(acceptable ? overlay_colors::kAcceptable
-                                     : overlay_colors::kUnacceptable);
+      return rgb_from_bgr(acceptable ? overlay_colors::kAcceptable : overlay_colors::kUnacceptable);
     case CellColoring::Kurtosis:
       return std::isfinite(c.kurtosis) ? ramp(std::abs(c.kurtosis) / 6) : kInvalidCell;
     case CellColoring::Traversability: {
@@ -53,8 +59,7 @@ Rgb cell_color(const SiteAnalysis& a, int i, CellColoring coloring) {
           std::size_t(i) < t.region_of_cell.size() ? t.region_of_cell[std::size_t(i)] : -1;
       if (region >= 0 && region == t.largest_region)
         return rgb_from_bgr(overlay_colors::kLargestRegion);
-      return rgb_from_bgr(acceptable ? overlay_colors::kAcceptable
-                                     : overlay_colors::kUnacceptable);
+      return rgb_from_bgr(acceptable ? overlay_colors::kAcceptable : overlay_colors::kUnacceptable);
     }
   }
   return kInvalidCell;

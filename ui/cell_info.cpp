@@ -46,15 +46,17 @@ std::vector<std::string> cell_info_lines(const SiteAnalysis& a, int row, int col
     lines.push_back("no plane (" + std::to_string(c.points) + " points)");
     return lines;
   }
-  lines.push_back(format("slope %.1f deg, neighbour angle %.1f deg", c.slope_deg,
-                         c.neighbor_angle_deg));
+  lines.push_back(
+      format("slope %.1f deg, neighbour angle %.1f deg", c.slope_deg, c.neighbor_angle_deg));
   lines.push_back(format("limit %.1f deg", t.slope_limit_deg));
   lines.push_back(std::to_string(c.points) + format(" points, area %.3f m^2", c.area_m2));
   const bool acceptable = i < t.acceptable.size() && t.acceptable[i];
   const int region = i < t.region_of_cell.size() ? t.region_of_cell[i] : -1;
   std::string where = acceptable ? "acceptable" : "not acceptable";
-  if (region >= 0 && region == t.largest_region) where += ", largest traversable region";
-  else if (region >= 0) where += ", a smaller region";
+  if (region >= 0 && region == t.largest_region)
+    where += ", largest traversable region";
+  else if (region >= 0)
+    where += ", a smaller region";
   lines.push_back(where);
   if (i < t.safe.size()) lines.push_back("safe moves: " + safe_moves_text(t.safe[i]));
   if (std::isfinite(c.kurtosis)) lines.push_back(format("kurtosis %.2f", c.kurtosis));

@@ -153,7 +153,8 @@ void CloudView3D::upload_planes(const CaptureOutcome& capture, CellColoring colo
   for (std::size_t i = 0; i < g.cells.size(); ++i) {
     const CellPlane& c = g.cells[i];
     if (!c.valid) continue;
-    const Rgb color = int(i) == robot_cell ? kRobotCell : cell_color(capture.analysis, int(i), coloring);
+    const Rgb color =
+        int(i) == robot_cell ? kRobotCell : cell_color(capture.analysis, int(i), coloring);
     const float r = color.r / 255.0f, gr = color.g / 255.0f, b = color.b / 255.0f;
     auto corner = [&](double x, double y) {
       return Vertex{float(x), float(y), float(c.a * x + c.b * y + c.c), r, gr, b};
@@ -265,7 +266,8 @@ void CloudView3D::draw(const CaptureOutcome* capture, int robot_cell, float widt
   if (ImGui::IsItemActive()) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
       camera_.rotate(io.MouseDelta.x * 0.4, io.MouseDelta.y * 0.4);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+        (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
       camera_.pan(io.MouseDelta.x / float(h), -io.MouseDelta.y / float(h));
   }
   if (hovered_ && io.MouseWheel != 0) camera_.zoom(io.MouseWheel > 0 ? 0.9 : 1.0 / 0.9);

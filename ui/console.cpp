@@ -25,41 +25,87 @@ void Console::apply(Action a) {
     settings_.planes = true;  // F1-F5 colour the planes: show them
   };
   switch (a) {
-    case Action::Primary: MissionPanel::primary(mission_); break;
+    case Action::Primary:
+      MissionPanel::primary(mission_);
+      break;
     case Action::AckOldest: {
       const int id = oldest_open_alarm(mission_.model().alarms);
       if (id >= 0) mission_.acknowledge(id);
       break;
     }
-    case Action::AckAll: mission_.acknowledge_all(); break;
-    case Action::Help: settings_.help = !settings_.help; break;
+    case Action::AckAll:
+      mission_.acknowledge_all();
+      break;
+    case Action::Help:
+      settings_.help = !settings_.help;
+      break;
     case Action::Close:
       settings_.help = false;
       mission_panel_.close_dialogs();
       break;
-    case Action::Quit: quit_ = true; break;
-    case Action::View2D: settings_.mode = SceneMode::Image2D; break;
-    case Action::View3D: settings_.mode = SceneMode::Cloud3D; break;
-    case Action::ViewBoth: settings_.mode = SceneMode::Both; break;
+    case Action::Quit:
+      quit_ = true;
+      break;
+    case Action::View2D:
+      settings_.mode = SceneMode::Image2D;
+      break;
+    case Action::View3D:
+      settings_.mode = SceneMode::Cloud3D;
+      break;
+    case Action::ViewBoth:
+      settings_.mode = SceneMode::Both;
+      break;
     case Action::CycleCapture:
       settings_.captures = CapturesShown((int(settings_.captures) + 1) % 3);
       break;
-    case Action::TogglePlanes: settings_.planes = !settings_.planes; break;
-    case Action::ToggleCables: settings_.cables = !settings_.cables; break;
-    case Action::ColorSlope: color(CellColoring::Slope); break;
-    case Action::ColorNeighbor: color(CellColoring::NeighborAngle); break;
-    case Action::ColorAcceptable: color(CellColoring::Acceptability); break;
-    case Action::ColorKurtosis: color(CellColoring::Kurtosis); break;
-    case Action::ColorTraversable: color(CellColoring::Traversability); break;
-    case Action::YawPlus: cam.rotate(5, 0); break;
-    case Action::YawMinus: cam.rotate(-5, 0); break;
-    case Action::PitchPlus: cam.rotate(0, 5); break;
-    case Action::PitchMinus: cam.rotate(0, -5); break;
-    case Action::RollPlus: cam.rotate(0, 0, 5); break;
-    case Action::RollMinus: cam.rotate(0, 0, -5); break;
-    case Action::ZoomIn: cam.zoom(0.9); break;
-    case Action::ZoomOut: cam.zoom(1 / 0.9); break;
-    case Action::ResetView: scene_.cloud_view().reset_view(); break;
+    case Action::TogglePlanes:
+      settings_.planes = !settings_.planes;
+      break;
+    case Action::ToggleCables:
+      settings_.cables = !settings_.cables;
+      break;
+    case Action::ColorSlope:
+      color(CellColoring::Slope);
+      break;
+    case Action::ColorNeighbor:
+      color(CellColoring::NeighborAngle);
+      break;
+    case Action::ColorAcceptable:
+      color(CellColoring::Acceptability);
+      break;
+    case Action::ColorKurtosis:
+      color(CellColoring::Kurtosis);
+      break;
+    case Action::ColorTraversable:
+      color(CellColoring::Traversability);
+      break;
+    case Action::YawPlus:
+      cam.rotate(5, 0);
+      break;
+    case Action::YawMinus:
+      cam.rotate(-5, 0);
+      break;
+    case Action::PitchPlus:
+      cam.rotate(0, 5);
+      break;
+    case Action::PitchMinus:
+      cam.rotate(0, -5);
+      break;
+    case Action::RollPlus:
+      cam.rotate(0, 0, 5);
+      break;
+    case Action::RollMinus:
+      cam.rotate(0, 0, -5);
+      break;
+    case Action::ZoomIn:
+      cam.zoom(0.9);
+      break;
+    case Action::ZoomOut:
+      cam.zoom(1 / 0.9);
+      break;
+    case Action::ResetView:
+      scene_.cloud_view().reset_view();
+      break;
     case Action::PlayPause:
       if (setup_.replay) setup_.replay->set_playing(!setup_.replay->playing());
       break;
@@ -85,7 +131,8 @@ void Console::drive() {
   if (!setup_.drive_robot) return;
   double forward = 0, turn = 0;
   if (mission_.model().state == MissionState::Track) {
-    forward = (ImGui::IsKeyDown(GLFW_KEY_UP) ? 0.3 : 0) - (ImGui::IsKeyDown(GLFW_KEY_DOWN) ? 0.3 : 0);
+    forward =
+        (ImGui::IsKeyDown(GLFW_KEY_UP) ? 0.3 : 0) - (ImGui::IsKeyDown(GLFW_KEY_DOWN) ? 0.3 : 0);
     turn = (ImGui::IsKeyDown(GLFW_KEY_RIGHT) ? 45 : 0) - (ImGui::IsKeyDown(GLFW_KEY_LEFT) ? 45 : 0);
   }
   // Only changes go to the simulator: the robot keeps the last command.
@@ -102,9 +149,9 @@ void Console::frame(double now_s, std::span<const KeyPress> keys) {
   last_frame_s_ = now_s;
   handle_keys(keys);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const Layout l = compute_layout(display.x, display.y,
-                                  AlarmStrip::desired_height(mission_.model(), settings_),
-                                  setup_.replay ? ReplayBar::kHeight : 0);
+  const Layout l =
+      compute_layout(display.x, display.y, AlarmStrip::desired_height(mission_.model(), settings_),
+                     setup_.replay ? ReplayBar::kHeight : 0);
   alarms_.draw(mission_, l.alarms, settings_);
   mission_panel_.draw(mission_, l.mission);
   vehicle_panel_.draw(mission_.model(), l.vehicle);

@@ -13,10 +13,10 @@ struct ConsoleOptions {
   std::uint64_t seed = 1;
   std::string db_path;  // empty: default_archive_path()
   std::string operator_name = "operator";
-  std::string replay_db;          // supervisor mode: the archive to replay
+  std::string replay_db;             // supervisor mode: the archive to replay
   std::int64_t replay_mission = -1;  // open this mission at once (-1: the list first)
   double replay_at_s = 0;            // where its replay starts
-  int frames = 0;         // exit after this many frames (tests); 0 = run until closed
+  int frames = 0;                    // exit after this many frames (tests); 0 = run until closed
   int width = 1600, height = 900;
 };
 

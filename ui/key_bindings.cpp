@@ -37,8 +37,7 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_X, false, Action::ZoomOut, "", ""},
     {GLFW_KEY_0, false, Action::ResetView, "0", "reset the 3D view"},
     {GLFW_KEY_SPACE, false, Action::PlayPause, "Space", "replay: play / pause"},
-    {GLFW_KEY_LEFT_BRACKET, false, Action::PreviousEvent, "[ / ]",
-     "replay: previous / next event"},
+    {GLFW_KEY_LEFT_BRACKET, false, Action::PreviousEvent, "[ / ]", "replay: previous / next event"},
     {GLFW_KEY_RIGHT_BRACKET, false, Action::NextEvent, "", ""},
 };
 

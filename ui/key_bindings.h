@@ -9,42 +9,42 @@
 namespace nadir::ui {
 
 enum class Action {
-  Primary,         // Enter: the step's one primary action
-  AckOldest,       // K
-  AckAll,          // Ctrl+K
-  Help,            // ? or H
-  Close,           // Esc: closes help and popups
-  Quit,            // Ctrl+Q
-  View2D,          // 2 (thesis: 2D image)
-  View3D,          // 3 (thesis: 3D point cloud)
-  ViewBoth,        // 5 (thesis: 3D points over the 2D image; here side by side)
-  CycleCapture,    // V: capture 1, capture 2, both side by side
-  TogglePlanes,    // B
-  ToggleCables,    // P
-  ColorSlope,      // F1 .. F5
+  Primary,       // Enter: the step's one primary action
+  AckOldest,     // K
+  AckAll,        // Ctrl+K
+  Help,          // ? or H
+  Close,         // Esc: closes help and popups
+  Quit,          // Ctrl+Q
+  View2D,        // 2 (thesis: 2D image)
+  View3D,        // 3 (thesis: 3D point cloud)
+  ViewBoth,      // 5 (thesis: 3D points over the 2D image; here side by side)
+  CycleCapture,  // V: capture 1, capture 2, both side by side
+  TogglePlanes,  // B
+  ToggleCables,  // P
+  ColorSlope,    // F1 .. F5
   ColorNeighbor,
   ColorAcceptable,
   ColorKurtosis,
   ColorTraversable,
-  YawPlus,         // D / A
+  YawPlus,  // D / A
   YawMinus,
-  PitchPlus,       // S / W
+  PitchPlus,  // S / W
   PitchMinus,
-  RollMinus,       // E / Q
+  RollMinus,  // E / Q
   RollPlus,
-  ZoomIn,          // Z
-  ZoomOut,         // X
-  ResetView,       // 0
-  PlayPause,       // Space (replay)
-  PreviousEvent,   // [ (replay)
-  NextEvent,       // ] (replay)
+  ZoomIn,         // Z
+  ZoomOut,        // X
+  ResetView,      // 0
+  PlayPause,      // Space (replay)
+  PreviousEvent,  // [ (replay)
+  NextEvent,      // ] (replay)
 };
 
 struct KeyBinding {
-  int key;      // GLFW_KEY_*
-  bool ctrl;    // must Ctrl be held (other modifiers are ignored)
+  int key;    // GLFW_KEY_*
+  bool ctrl;  // must Ctrl be held (other modifiers are ignored)
   Action action;
-  const char* keys;    // as the help shows it; empty for a second key of the same line
+  const char* keys;  // as the help shows it; empty for a second key of the same line
   const char* effect;
 };
 

@@ -24,8 +24,8 @@ std::string lower(std::string s) {
 }  // namespace
 
 bool mission_matches(const MissionSummary& m, const std::string& filter) {
-  const std::string haystack = lower(m.name + " " + m.operator_name + " " + m.scene + " " +
-                                     m.outcome + " " + m.started_utc);
+  const std::string haystack =
+      lower(m.name + " " + m.operator_name + " " + m.scene + " " + m.outcome + " " + m.started_utc);
   std::istringstream words(lower(filter));
   for (std::string w; words >> w;)
     if (haystack.find(w) == std::string::npos) return false;
@@ -53,8 +53,8 @@ std::optional<std::int64_t> MissionListView::draw(const std::string& archive_pat
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp;
   if (ImGui::BeginTable("missions", 8, flags)) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    for (const char* h : {"id", "start (UTC)", "name", "operator", "scene", "duration", "outcome",
-                          "warnings"})
+    for (const char* h :
+         {"id", "start (UTC)", "name", "operator", "scene", "duration", "outcome", "warnings"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     int shown = 0;
@@ -64,8 +64,9 @@ std::optional<std::int64_t> MissionListView::draw(const std::string& archive_pat
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const std::string id = std::to_string(m.id);
-      if (ImGui::Selectable(id.c_str(), selected_ == m.id, ImGuiSelectableFlags_SpanAllColumns |
-                                                               ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (ImGui::Selectable(
+              id.c_str(), selected_ == m.id,
+              ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowDoubleClick)) {
         selected_ = m.id;
         if (ImGui::IsMouseDoubleClicked(0)) open = m.id;
       }
@@ -80,7 +81,8 @@ std::optional<std::int64_t> MissionListView::draw(const std::string& archive_pat
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(format_mission_time(m.duration_s).c_str());
       ImGui::TableNextColumn();
-      ImGui::TextColored(m.outcome == "completed" ? kGreenText : kAmberText, "%s", m.outcome.c_str());
+      ImGui::TextColored(m.outcome == "completed" ? kGreenText : kAmberText, "%s",
+                         m.outcome.c_str());
       ImGui::TableNextColumn();
       ImGui::Text("%d", m.warning_count);
     }

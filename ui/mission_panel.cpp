@@ -33,9 +33,15 @@ void MissionPanel::draw(MissionControl& mission, const Rect& r) {
   const MissionModel& m = mission.model();
   for (const StepItem& s : step_list(m)) {
     switch (s.status) {
-      case StepStatus::Done: ImGui::TextColored(kDimText, "  [x] %s", s.label.c_str()); break;
-      case StepStatus::Pending: ImGui::TextColored(kDimText, "  [ ] %s", s.label.c_str()); break;
-      case StepStatus::Aborted: ImGui::TextColored(kRedText, "> [!] %s (aborted)", s.label.c_str()); break;
+      case StepStatus::Done:
+        ImGui::TextColored(kDimText, "  [x] %s", s.label.c_str());
+        break;
+      case StepStatus::Pending:
+        ImGui::TextColored(kDimText, "  [ ] %s", s.label.c_str());
+        break;
+      case StepStatus::Aborted:
+        ImGui::TextColored(kRedText, "> [!] %s (aborted)", s.label.c_str());
+        break;
       case StepStatus::Current: {
         // A filled bar behind the current step: it must stand out at a glance.
         const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -52,7 +58,8 @@ void MissionPanel::draw(MissionControl& mission, const Rect& r) {
   ImGui::TextUnformatted(g.title.c_str());
   ImGui::PushTextWrapPos(0);
   ImGui::TextUnformatted(g.instruction.c_str());
-  if (!m.busy.empty()) ImGui::TextColored(kAmberText, "%s %s...", spinner(ImGui::GetTime()), m.busy.c_str());
+  if (!m.busy.empty())
+    ImGui::TextColored(kAmberText, "%s %s...", spinner(ImGui::GetTime()), m.busy.c_str());
   for (const std::string& b : g.blocking) ImGui::TextColored(kAmberText, "Blocked: %s", b.c_str());
   if (!g.next.empty()) ImGui::TextColored(kDimText, "next: %s", g.next.c_str());
   ImGui::PopTextWrapPos();
@@ -94,7 +101,8 @@ void MissionPanel::draw_dialogs(MissionControl& mission) {
     override_reason_.clear();
     open_override_ = false;
   }
-  abort_open_ = ImGui::BeginPopupModal("Abort mission?", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  abort_open_ =
+      ImGui::BeginPopupModal("Abort mission?", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   if (abort_open_) {
     ImGui::TextUnformatted("The robot stays where it is; the archive keeps every step.");
     ImGui::TextUnformatted("Reason (stored with the abort):");

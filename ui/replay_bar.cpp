@@ -35,15 +35,23 @@ std::string export_mission(const std::string& archive_path, std::int64_t mission
 
 ImU32 state_band_color(MissionState state) {
   switch (state) {
-    case MissionState::Idle: return IM_COL32(70, 70, 70, 255);
+    case MissionState::Idle:
+      return IM_COL32(70, 70, 70, 255);
     case MissionState::Capture1:
-    case MissionState::Capture2: return IM_COL32(60, 110, 180, 255);
-    case MissionState::Rotate: return IM_COL32(120, 90, 170, 255);
-    case MissionState::ChooseSite: return IM_COL32(200, 150, 40, 255);
-    case MissionState::Lower: return IM_COL32(40, 150, 150, 255);
-    case MissionState::Track: return IM_COL32(60, 150, 70, 255);
-    case MissionState::Done: return IM_COL32(150, 150, 150, 255);
-    case MissionState::Aborted: return IM_COL32(190, 50, 50, 255);
+    case MissionState::Capture2:
+      return IM_COL32(60, 110, 180, 255);
+    case MissionState::Rotate:
+      return IM_COL32(120, 90, 170, 255);
+    case MissionState::ChooseSite:
+      return IM_COL32(200, 150, 40, 255);
+    case MissionState::Lower:
+      return IM_COL32(40, 150, 150, 255);
+    case MissionState::Track:
+      return IM_COL32(60, 150, 70, 255);
+    case MissionState::Done:
+      return IM_COL32(150, 150, 150, 255);
+    case MissionState::Aborted:
+      return IM_COL32(190, 50, 50, 255);
   }
   return IM_COL32(70, 70, 70, 255);
 }
@@ -108,7 +116,8 @@ void ReplayBar::draw_timeline(ReplayPlayer& player) {
   auto x_of = [&](double t) { return p0.x + float(t / duration) * w; };
   ImDrawList* draw = ImGui::GetWindowDrawList();
   for (const StateBand& b : player.timeline().state_bands())
-    draw->AddRectFilled({x_of(b.from_s), p0.y + 8}, {std::max(x_of(b.to_s), x_of(b.from_s) + 1), p0.y + h},
+    draw->AddRectFilled({x_of(b.from_s), p0.y + 8},
+                        {std::max(x_of(b.to_s), x_of(b.from_s) + 1), p0.y + h},
                         state_band_color(b.state));
   for (double t : player.timeline().event_times())
     draw->AddLine({x_of(t), p0.y}, {x_of(t), p0.y + 8}, IM_COL32(220, 220, 220, 200));
@@ -124,8 +133,7 @@ void ReplayBar::draw_timeline(ReplayPlayer& player) {
 }
 
 void ReplayBar::poll_export() {
-  if (export_.valid() &&
-      export_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+  if (export_.valid() && export_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
     export_status_ = export_.get();
 }
 

@@ -91,8 +91,8 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
     cloud_view_.draw(single, robot_cell_index(m, single->analysis.grid), half, avail.y, s);
   } else if (s.captures == CapturesShown::Both && c1 && c2) {
     // Side by side or one above the other, whichever shows them larger.
-    const float aspect = float(std::max(1, c1->capture.cloud.width)) /
-                         float(std::max(1, c1->capture.cloud.height));
+    const float aspect =
+        float(std::max(1, c1->capture.cloud.width)) / float(std::max(1, c1->capture.cloud.height));
     const float caption = ImGui::GetTextLineHeightWithSpacing();
     const float side = std::min((avail.x - gap) / 2, (avail.y - caption) * aspect);
     const float stacked = std::min(avail.x, ((avail.y - gap) / 2 - caption) * aspect);
@@ -130,10 +130,10 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
 
   // Caption above the image: which view, what it found.
   const bool is_site_view = &c == m.site_capture();
-  ImGui::Text("View %d %s: %d cable(s)%s", view, view == 1 ? "(before rotation)" : "(after rotation)",
-              int(c.analysis.cables.cables.size()),
-              is_site_view && m.state == MissionState::ChooseSite ? "  - click a cell to choose it"
-                                                                  : "");
+  ImGui::Text(
+      "View %d %s: %d cable(s)%s", view, view == 1 ? "(before rotation)" : "(after rotation)",
+      int(c.analysis.cables.cables.size()),
+      is_site_view && m.state == MissionState::ChooseSite ? "  - click a cell to choose it" : "");
   const float caption_h = ImGui::GetTextLineHeightWithSpacing();
   const float scale = std::min(width / float(img_w), (height - caption_h) / float(img_h));
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -151,8 +151,10 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
   auto cell_rect = [&](int index, ImU32 color, float thickness, bool fill) {
     const CellPlane& cell = g.cells[std::size_t(index)];
     const ImVec2 a = to_screen(cell.col0, cell.row0), b = to_screen(cell.col1, cell.row1);
-    if (fill) draw->AddRectFilled(a, b, color);
-    else draw->AddRect(a, b, color, 0, 0, thickness);
+    if (fill)
+      draw->AddRectFilled(a, b, color);
+    else
+      draw->AddRect(a, b, color, 0, 0, thickness);
   };
 
   // The chosen site (white) and the robot (blue) live on the site's view.

@@ -17,7 +17,8 @@ class SceneView {
   CloudView3D& cloud_view() { return cloud_view_; }
 
  private:
-  void draw_capture(MissionControl& mission, const CaptureOutcome& capture, float width, float height);
+  void draw_capture(MissionControl& mission, const CaptureOutcome& capture, float width,
+                    float height);
 
   struct OverlayImage {
     const CaptureOutcome* of = nullptr;

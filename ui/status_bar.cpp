@@ -19,8 +19,10 @@ void StatusBar::draw(MissionControl& mission, const std::string& archive_path, d
               format_mission_time(m.t_s).c_str(), mission_state_name(m.state));
   ImGui::SameLine(0, 24);
   const std::string error = mission.store_error();
-  if (error.empty()) ImGui::Text("Archive: %s", archive_path.c_str());
-  else ImGui::TextColored(kRedText, "Archive %s: %s (retrying)", archive_path.c_str(), error.c_str());
+  if (error.empty())
+    ImGui::Text("Archive: %s", archive_path.c_str());
+  else
+    ImGui::TextColored(kRedText, "Archive %s: %s (retrying)", archive_path.c_str(), error.c_str());
   ImGui::SameLine(0, 24);
   ImGui::TextColored(kDimText, "? or H: keys");
   ImGui::End();

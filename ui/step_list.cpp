@@ -19,9 +19,9 @@ std::optional<MissionState> aborted_in(const MissionModel& model) {
 
 std::vector<StepItem> step_list(const MissionModel& model) {
   std::vector<StepItem> steps = {
-      {"Capture", MissionState::Capture1},      {"Rotate", MissionState::Rotate},
-      {"Recapture", MissionState::Capture2},    {"Choose site", MissionState::ChooseSite},
-      {"Lower", MissionState::Lower},           {"Track", MissionState::Track},
+      {"Capture", MissionState::Capture1},   {"Rotate", MissionState::Rotate},
+      {"Recapture", MissionState::Capture2}, {"Choose site", MissionState::ChooseSite},
+      {"Lower", MissionState::Lower},        {"Track", MissionState::Track},
       {"Done", MissionState::Done},
   };
   MissionState at = model.state;
@@ -30,8 +30,10 @@ std::vector<StepItem> step_list(const MissionModel& model) {
   const int current = mission_step_number(at);  // Idle = 0: nothing done yet
   for (StepItem& s : steps) {
     const int n = mission_step_number(s.state);
-    if (n < current) s.status = StepStatus::Done;
-    else if (n == current) s.status = aborted ? StepStatus::Aborted : StepStatus::Current;
+    if (n < current)
+      s.status = StepStatus::Done;
+    else if (n == current)
+      s.status = aborted ? StepStatus::Aborted : StepStatus::Current;
     // Done is a state, not work: once there it counts as done.
     if (s.state == MissionState::Done && model.state == MissionState::Done)
       s.status = StepStatus::Done;

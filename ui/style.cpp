@@ -7,9 +7,12 @@ namespace nadir::ui {
 
 ImU32 severity_color(AlarmSeverity s) {
   switch (s) {
-    case AlarmSeverity::Warning: return kWarningRed;
-    case AlarmSeverity::Caution: return kCautionAmber;
-    case AlarmSeverity::Advisory: return kAdvisoryWhite;
+    case AlarmSeverity::Warning:
+      return kWarningRed;
+    case AlarmSeverity::Caution:
+      return kCautionAmber;
+    case AlarmSeverity::Advisory:
+      return kAdvisoryWhite;
   }
   return kAdvisoryWhite;
 }

@@ -52,9 +52,8 @@ void Supervisor::poll_workers() {
   if (ready(listing_)) {
     Listed listed = listing_.get();
     missions_ = std::move(listed.missions);
-    status_ = listed.error.empty()
-                  ? (missions_.empty() ? "The archive holds no mission yet." : "")
-                  : listed.error;
+    status_ = listed.error.empty() ? (missions_.empty() ? "The archive holds no mission yet." : "")
+                                   : listed.error;
   }
   if (ready(loading_)) {
     Loaded loaded = loading_.get();
@@ -65,8 +64,8 @@ void Supervisor::poll_workers() {
     status_.clear();
     player_ = std::move(loaded.player);
     player_->set_time(setup_.start_at_s);
-    console_ = std::make_unique<Console>(*player_,
-                                         ConsoleSetup{setup_.archive_path, {}, player_.get()});
+    console_ =
+        std::make_unique<Console>(*player_, ConsoleSetup{setup_.archive_path, {}, player_.get()});
   }
 }
 

@@ -16,9 +16,12 @@ void Texture::upload(const cv::Mat& image) {
     return;
   }
   cv::Mat bgr;
-  if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
-  else if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-  else bgr = image;
+  if (image.channels() == 1)
+    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+  else
+    bgr = image;
   if (bgr.depth() != CV_8U) bgr.convertTo(bgr, CV_8U);
   if (!bgr.isContinuous()) bgr = bgr.clone();
   if (!id_) {
@@ -31,8 +34,7 @@ void Texture::upload(const cv::Mat& image) {
   }
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, bgr.cols, bgr.rows, 0, GL_BGR, GL_UNSIGNED_BYTE,
-               bgr.data);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, bgr.cols, bgr.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, bgr.data);
   width_ = bgr.cols;
   height_ = bgr.rows;
 }

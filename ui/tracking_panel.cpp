@@ -37,10 +37,13 @@ void TrackingPanel::draw(const MissionModel& m, const Rect& r) {
     return;
   }
   const TrackSampleRecord& s = m.track.back();
-  if (s.detected) ImGui::TextColored(kGreenText, "Tag detected");
-  else ImGui::TextColored(kAmberText, "Tag not detected");
+  if (s.detected)
+    ImGui::TextColored(kGreenText, "Tag detected");
+  else
+    ImGui::TextColored(kAmberText, "Tag not detected");
   ImGui::SameLine();
-  ImGui::Text("  rate %.0f %%  (%.1f Hz)", 100 * detection_rate(m.track, 5), sample_rate_hz(m.track, 5));
+  ImGui::Text("  rate %.0f %%  (%.1f Hz)", 100 * detection_rate(m.track, 5),
+              sample_rate_hz(m.track, 5));
   ImGui::Text("Range %.2f m", s.range_m);
   ImGui::Text("Offset camera x %+.2f  y %+.2f m", s.offset_x_m, s.offset_y_m);
   ImGui::Text("Offset north %+.2f  east %+.2f m", s.north_m, s.east_m);
@@ -55,10 +58,14 @@ void TrackingPanel::draw(const MissionModel& m, const Rect& r) {
   }
   draw_arrow(s, 96);
   if (s.cell_row >= 0 && m.site_capture()) {
-    const std::string unsafe = unsafe_moves_text(m.site_capture()->analysis, s.cell_row, s.cell_col);
+    const std::string unsafe =
+        unsafe_moves_text(m.site_capture()->analysis, s.cell_row, s.cell_col);
     ImGui::PushTextWrapPos(0);
-    if (!unsafe.empty()) ImGui::TextColored(kRedText, "%s", unsafe.c_str());
-    else ImGui::TextColored(kGreenText, "Every move from cell (%d, %d) is safe.", s.cell_row, s.cell_col);
+    if (!unsafe.empty())
+      ImGui::TextColored(kRedText, "%s", unsafe.c_str());
+    else
+      ImGui::TextColored(kGreenText, "Every move from cell (%d, %d) is safe.", s.cell_row,
+                         s.cell_col);
     ImGui::PopTextWrapPos();
   }
   draw_terrain_map(m, w);
@@ -111,7 +118,8 @@ void TrackingPanel::draw_terrain_map(const MissionModel& m, float width) {
   for (int row = 0; row < g.rows; ++row)
     for (int col = 0; col < g.cols; ++col) {
       const int i = row * g.cols + col;
-      const Rgb color = i == robot ? kRobotCell : cell_color(c->analysis, i, CellColoring::Traversability);
+      const Rgb color =
+          i == robot ? kRobotCell : cell_color(c->analysis, i, CellColoring::Traversability);
       const ImVec2 a{p.x + float(col) * cell, p.y + float(row) * cell};
       draw->AddRectFilled(a, {a.x + cell - 1, a.y + cell - 1}, im_color(color));
     }

@@ -6,14 +6,14 @@
 
 namespace nadir::ui {
 
-enum class SceneMode { Image2D, Cloud3D, Both };  // keys 2, 3, 5
+enum class SceneMode { Image2D, Cloud3D, Both };   // keys 2, 3, 5
 enum class CapturesShown { First, Second, Both };  // key V cycles
 
 struct ViewSettings {
   SceneMode mode = SceneMode::Image2D;
   CapturesShown captures = CapturesShown::Both;
-  bool planes = true;  // B
-  bool cables = true;   // P
+  bool planes = true;                                    // B
+  bool cables = true;                                    // P
   CellColoring coloring = CellColoring::Traversability;  // F1..F5
   bool help = false;
   bool alarm_history = false;  // the strip's acknowledged alarms expanded

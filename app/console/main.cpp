@@ -46,7 +46,9 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
   if (action == GLFW_PRESS || action == GLFW_REPEAT) g_key_presses.push_back({key, mods});
 }
 
-void glfw_error(int code, const char* text) { std::fprintf(stderr, "nadir: GLFW %d: %s\n", code, text); }
+void glfw_error(int code, const char* text) {
+  std::fprintf(stderr, "nadir: GLFW %d: %s\n", code, text);
+}
 
 // The window with its ImGui context; torn down in reverse order.
 class Window {
@@ -114,8 +116,10 @@ class Window {
       if (max_frames > 0 && ++frame >= max_frames) break;
       next_frame += std::chrono::microseconds(long(1e6 / kFrameRateCap));
       const auto now = std::chrono::steady_clock::now();
-      if (next_frame > now) std::this_thread::sleep_until(next_frame);
-      else next_frame = now;  // late: do not try to catch up
+      if (next_frame > now)
+        std::this_thread::sleep_until(next_frame);
+      else
+        next_frame = now;  // late: do not try to catch up
     }
   }
 
@@ -136,7 +140,8 @@ int run_supervisor(const nadir::ui::ConsoleOptions& options) {
   nadir::ui::SupervisorSetup setup{options.replay_db, std::nullopt, options.replay_at_s};
   if (options.replay_mission > 0) setup.mission_id = options.replay_mission;
   auto supervisor = std::make_unique<nadir::ui::Supervisor>(setup);
-  window->run(*supervisor, [] {}, options.frames);
+  window->run(
+      *supervisor, [] {}, options.frames);
   std::fprintf(stderr, "nadir: %s, %.0f FPS; archive %s\n", supervisor->window_title().c_str(),
                supervisor->fps(), options.replay_db.c_str());
   supervisor.reset();  // GL objects go before the context
@@ -148,13 +153,14 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   // Devices and archive before the window: their errors are plain messages.
   auto sim = SimDevices::create({options.scene, options.seed, false});
   if (!sim) {
-    std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(), sim.error().message.c_str());
+    std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(),
+                 sim.error().message.c_str());
     return 2;
   }
-  const std::string archive = options.db_path.empty()
-                                  ? ui::default_archive_path(std::getenv("XDG_DATA_HOME"),
-                                                             std::getenv("HOME"))
-                                  : options.db_path;
+  const std::string archive =
+      options.db_path.empty()
+          ? ui::default_archive_path(std::getenv("XDG_DATA_HOME"), std::getenv("HOME"))
+          : options.db_path;
   std::error_code ec;
   if (const auto dir = std::filesystem::path(archive).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir, ec);
@@ -193,13 +199,15 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
                                    devices->drive_robot(forward_m_s, turn_deg_s);
                                  },
                                  nullptr});
-  window->run(*console, [&] { mission->update(); }, options.frames);
+  window->run(
+      *console, [&] { mission->update(); }, options.frames);
   std::fprintf(stderr, "nadir: %s at %s, %.0f FPS; archive %s\n", console->window_title().c_str(),
                mission_state_name(mission->model().state), console->fps(), archive.c_str());
 
   console.reset();  // GL objects go before the context
   mission.reset();  // waits for background work
-  if (Status s = (*store)->flush(); !s) std::fprintf(stderr, "nadir: %s\n", s.error().message.c_str());
+  if (Status s = (*store)->flush(); !s)
+    std::fprintf(stderr, "nadir: %s\n", s.error().message.c_str());
   return 0;
 }
 

@@ -30,8 +30,8 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
 
   step.restart();
   result.traversability = analyze_traversability(result.grid, params.terrain);
-  result.site =
-      recommend_site(result.grid, result.traversability, cable_hazards(result.grid, result.cables.cables));
+  result.site = recommend_site(result.grid, result.traversability,
+                               cable_hazards(result.grid, result.cables.cables));
   result.timings.traversability_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   return result;

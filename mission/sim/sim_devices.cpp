@@ -3,6 +3,7 @@
 // under the lock, so neither waits for the other).
 #include "mission/sim/sim_devices.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "engine/common/stopwatch.h"
+#include "engine/sim/frames.h"
+#include "engine/sim/pinhole.h"
 #include "engine/sim/renderer.h"
 #include "engine/sim/scene.h"
 #include "engine/sim/world.h"
@@ -142,7 +145,63 @@ class SimStereoSource : public StereoSource {
   StereoPipeline pipeline_;
   double baseline_m_;
   std::uint32_t frame_ = 0;
+  // The console's view outside the tracked region: refreshed this often.
+  static constexpr double kBackgroundRefreshS = 1.0;
+  cv::Mat background_;
+  double background_time_s_ = -1e9;
 };
+
+// The nadir camera's view of `region` alone, full resolution: the same rays
+// as those pixels of the whole frame (ray casting costs per pixel, so this
+// is what lets tracking in the simulator keep up with the camera: a 1280x720
+// frame takes ~0.2 s, the region around a tracked robot a fraction of it).
+// With vibration, the average over the exposure's sub-frame poses, as
+// render_nadir does.
+cv::Mat render_nadir_region(const sim::World& world, const sim::Pinhole& camera,
+                            const cv::Rect& region, std::uint32_t frame_index) {
+  sim::RenderOptions options;
+  options.threads = 2;
+  options.frame = frame_index;
+  sim::Pinhole crop = camera;
+  crop.width_px = region.width;
+  crop.height_px = region.height;
+  crop.cx_px = camera.cx_px - region.x;
+  crop.cy_px = camera.cy_px - region.y;
+  const sim::NadirCameraSpec& n = world.spec.nadir;
+  const bool blur = world.uav.spec().vibration_enabled && n.blur_samples > 1 && n.exposure_ms > 0;
+  if (!blur) return sim::render_view(world, crop, sim::nadir_camera_pose(world.uav.pose()), options, 3);
+  options.noise = false;
+  cv::Mat sum = cv::Mat::zeros(region.size(), CV_32FC3), sub, out;
+  for (int k = 0; k < n.blur_samples; ++k) {
+    const double dt = (double(k) / (n.blur_samples - 1) - 0.5) * n.exposure_ms * 1e-3;
+    const sim::CameraPose pose = sim::nadir_camera_pose(world.uav.pose_at_offset(dt));
+    sim::render_view(world, crop, pose, options, 3).convertTo(sub, CV_32FC3);
+    sum += sub;
+  }
+  sum *= 1.0 / n.blur_samples;
+  cv::Mat noise(sum.size(), CV_32FC3);
+  cv::RNG rng(world.spec.seed * 2654435761u + frame_index);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, world.spec.lighting.noise_sigma_dn);
+  sum += noise;
+  sum.convertTo(out, CV_8UC3);
+  return out;
+}
+
+// The whole view at a quarter of the resolution, scaled up: what the console
+// shows around the full-resolution region the tracker reads.
+cv::Mat render_nadir_background(const sim::World& world, const sim::Pinhole& camera) {
+  constexpr int kScale = 4;
+  sim::RenderOptions options;
+  options.threads = 2;
+  options.noise = false;
+  const sim::Pinhole low =
+      sim::pinhole_from_hfov(std::max(1, camera.width_px / kScale),
+                             std::max(1, camera.height_px / kScale), world.spec.nadir.hfov_deg);
+  cv::Mat out;
+  cv::resize(sim::render_view(world, low, sim::nadir_camera_pose(world.uav.pose()), options, 3),
+             out, cv::Size(camera.width_px, camera.height_px), 0, 0, cv::INTER_LINEAR);
+  return out;
+}
 
 // The nadir camera: renders the frame, follows the robot's tag with the
 // temporal tracker (decoded, or kept by its appearance beyond decoding
@@ -151,28 +210,60 @@ class SimTrackSource : public TrackSource {
  public:
   SimTrackSource(const SharedWorld& shared, const sim::SceneSpec& spec, TagDetector detector)
       : shared_(shared), spec_(spec) {
-    auto tracker = RobotTracker::create(std::move(detector), RobotTrackerParams{});
+    RobotTrackerParams params;
+    params.roi_scale = 2.0;  // the robot moves < 0.1 m between samples: 0.5 edge of margin
+    auto tracker = RobotTracker::create(std::move(detector), params);
     if (tracker)
       tracker_.emplace(std::move(tracker).value());
     else
       tracker_error_ = tracker.error();
   }
 
-  Expected<TrackObservation> observe(const VehicleState&) override {
+  Expected<TrackObservation> observe(const VehicleState& vehicle) override {
     const Stopwatch watch;
     if (!tracker_) return tracker_error_;
     const sim::World world = shared_.copy();
-    sim::RenderOptions options;
-    options.threads = 2;
-    options.frame = frame_++;
-    const sim::NadirFrame frame = sim::render_nadir(world, options);
+    const sim::Pinhole cam = sim::nadir_pinhole(world.spec);
+    const cv::Size size(cam.width_px, cam.height_px);
     const double time_s = world.uav.time_s();
-    auto result = tracker_->track(frame.image, time_s);
+    const std::uint32_t frame_index = frame_++;
+
+    // Where the tag should appear, from what the vehicle reports (altitude,
+    // tether): sizes the tracker's search under a cable when it has no track.
+    const double robot_height_m = spec_.robot.size_m.z();
+    const double range_m = vehicle.robot_on_ground
+                               ? vehicle.pose.altitude_m - robot_height_m
+                               : std::max(0.3, vehicle.pose.tether_m);
+    tracker_->set_expected_edge_px(cam.f_px * spec_.robot.tag_size_m / std::max(0.3, range_m));
+
+    // Only what the tracker will look at is rendered at full resolution
+    // (the rest, for the console, coarser and less often).
+    cv::Rect region = tracker_->next_search_px(time_s, size);
+    cv::Mat image;
+    if (region.area() == 0 || region.area() > size.area() / 2) {
+      sim::RenderOptions options;
+      options.threads = 2;
+      options.frame = frame_index;
+      image = sim::render_nadir(world, options).image;
+      region = cv::Rect(cv::Point(0, 0), size);
+      background_ = image;
+      background_time_s_ = time_s;
+    } else {
+      if (background_.empty() || background_.size() != size ||
+          std::abs(time_s - background_time_s_) >= kBackgroundRefreshS) {
+        background_ = render_nadir_background(world, cam);
+        background_time_s_ = time_s;
+      }
+      image = background_.clone();
+      render_nadir_region(world, cam, region, frame_index).copyTo(image(region));
+    }
+
+    auto result = tracker_->track(image, time_s);
     if (!result) return result.error();
     TrackObservation obs;
-    const sim::Pinhole& cam = frame.camera;
     const CameraIntrinsics intrinsics{cam.f_px,        cam.f_px,     cam.cx_px + 0.5,
                                       cam.cy_px + 0.5, cam.width_px, cam.height_px};
+    const sim::UavPose uav = world.uav.pose();
     if (result->seen()) {
       bool ranged = false;
       cv::Vec3d position;
@@ -190,8 +281,8 @@ class SimTrackSource : public TrackSource {
         ranged = true;
       }
       if (ranged) {
-        const LevelOffset level = rectify_to_level(
-            position, {frame.uav_pose.roll_deg, frame.uav_pose.pitch_deg, frame.uav_pose.yaw_deg});
+        const LevelOffset level =
+            rectify_to_level(position, {uav.roll_deg, uav.pitch_deg, uav.yaw_deg});
         obs.detected = true;
         obs.offset_x_m = position[0];
         obs.offset_y_m = position[1];
@@ -203,7 +294,7 @@ class SimTrackSource : public TrackSource {
                                               : centering_.update_lost(time_s);
     obs.command_north_m = cmd.north_m;
     obs.command_east_m = cmd.east_m;
-    obs.frame_bgr = frame.image.clone();
+    obs.frame_bgr = std::move(image);
     if (result->seen()) {
       std::vector<cv::Point> outline;
       for (const cv::Point2d& p : result->corners_px)
@@ -223,6 +314,10 @@ class SimTrackSource : public TrackSource {
   CenteringController centering_;
   sim::SceneSpec spec_;
   std::uint32_t frame_ = 0;
+  // The console's view outside the tracked region: refreshed this often.
+  static constexpr double kBackgroundRefreshS = 1.0;
+  cv::Mat background_;
+  double background_time_s_ = -1e9;
 };
 
 class SimDevicesImpl : public SimDevices {

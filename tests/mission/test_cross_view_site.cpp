@@ -23,7 +23,8 @@ CaptureOutcome capture_of(const testing::SyntheticScene& scene, double yaw_deg, 
 // Distance (m) from a cell's centroid to the line through (x, y) at orientation_deg.
 double distance_to_line(const CellPlane& cell, double x_m, double y_m, double orientation_deg) {
   const double a = orientation_deg * std::numbers::pi / 180;
-  return std::abs((cell.centroid_x_m - x_m) * std::sin(a) - (cell.centroid_y_m - y_m) * std::cos(a));
+  return std::abs((cell.centroid_x_m - x_m) * std::sin(a) -
+                  (cell.centroid_y_m - y_m) * std::cos(a));
 }
 
 TEST(TransferGroundPoint, FollowsTheYawBetweenTheCaptures) {

@@ -3,6 +3,8 @@
 // finds the robot's tag once it is down.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 
 #include "mission/sim/sim_devices.h"
@@ -54,6 +56,52 @@ TEST(SimDevices, LoweredRobotTouchesDownAndIsTracked) {
   const double altitude = v.state().pose.altitude_m;
   EXPECT_NEAR(obs->range_m, altitude - 0.2, 0.15) << "tag on a 0.2 m robot below the UAV";
   EXPECT_LT(std::hypot(obs->north_m, obs->east_m), 0.2) << "touched down right below";
+}
+
+// The default mission scene: the site lies under a suspended cable, which
+// crosses the tag in the nadir view. The robot drives off (0.9 m, more than
+// the view's half height); the tracker must keep it, decoding through the
+// cable, and its centering command -- flown by the vehicle, as the mission
+// does -- must keep the robot in view, calmly.
+TEST(SimDevices, RobotUnderACableIsTrackedWhileItDrives) {
+  auto sim = make_sim("mission_default");
+  ASSERT_TRUE(sim);
+  Vehicle& v = *sim->devices().vehicle;
+  TrackSource& tracker = *sim->devices().tracker;
+  v.command_yaw(45);
+  for (int i = 0; i < 60; ++i) v.step(0.1);
+  v.command_lower(true);
+  for (int i = 0; i < 400 && !v.state().robot_on_ground; ++i) v.step(0.1);
+  ASSERT_TRUE(v.state().robot_on_ground);
+  sim->drive_robot(0.15, 0);
+  int detected = 0, samples = 0;
+  double max_command = 0, slowest_ms = 0, total_ms = 0, last_command_step = 0;
+  double prev_n = 0, prev_e = 0;
+  for (int k = 0; k < 12; ++k) {
+    for (int i = 0; i < 5; ++i) v.step(0.1);  // the auto mission's 0.5 s period
+    auto obs = tracker.observe(v.state());
+    ASSERT_TRUE(obs.ok()) << obs.error().message;
+    ++samples;
+    detected += obs->detected;
+    if (k == 0) cv::imwrite(std::string(NADIR_BIN_DIR) + "/../sim_devices_cable.png", obs->frame_bgr);
+    EXPECT_EQ(obs->frame_bgr.size(), cv::Size(1280, 720)) << "the console gets whole frames";
+    if (obs->detected) {
+      EXPECT_NEAR(obs->range_m, v.state().pose.altitude_m - 0.2, 0.15);
+    }
+    max_command = std::max(max_command, std::hypot(obs->command_north_m, obs->command_east_m));
+    last_command_step = std::hypot(obs->command_north_m - prev_n, obs->command_east_m - prev_e);
+    EXPECT_LE(last_command_step, 0.3 * 0.5 + 1e-9) << "rate limit 0.3 m/s";
+    prev_n = obs->command_north_m, prev_e = obs->command_east_m;
+    v.command_centering(obs->command_north_m, obs->command_east_m);
+    if (k > 0) {  // the first frame is a full-frame search
+      slowest_ms = std::max(slowest_ms, obs->latency_ms);
+      total_ms += obs->latency_ms;
+    }
+  }
+  std::printf("detected %d of %d, mean latency %.0f ms after acquisition (max %.0f ms)\n",
+              detected, samples, total_ms / (samples - 1), slowest_ms);
+  EXPECT_GE(detected, samples * 9 / 10);
+  EXPECT_GT(max_command, 0.15) << "the robot drove ~0.8 m off: the UAV is asked to follow";
 }
 
 }  // namespace
