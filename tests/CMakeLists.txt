@@ -42,3 +42,10 @@ add_subdirectory(bench)
 if(NADIR_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# These suites run the real binaries.
+foreach(t test_cli test_sim test_experiments)
+  if(TARGET ${t})
+    add_dependencies(${t} nadir-cli)
+  endif()
+endforeach()

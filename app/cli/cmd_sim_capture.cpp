@@ -65,6 +65,12 @@ int run(const SimCaptureOptions& opt) {
   if (ec || !fs::is_directory(opt.out_dir))
     return fail_bad_input(opt.out_dir + ": cannot create output directory" +
                           (ec ? ": " + ec.message() : std::string()));
+  // Fail before the seconds of rendering, not after, when nothing can be
+  // written there.
+  if (Status st = write_file_atomically(opt.out_dir + "/.nadir-write-test", ""); !st)
+    return fail_bad_input(opt.out_dir +
+                          ": output directory is not writable: " + st.error().message);
+  fs::remove(opt.out_dir + "/.nadir-write-test", ec);
 
   Expected<sim::World> world = sim::World::build(*spec);
   if (!world) return fail_bad_input(world.error().message);

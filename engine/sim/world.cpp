@@ -37,6 +37,14 @@ void World::step(double dt_s) {
     UavPose level = uav.pose();
     level.roll_deg = level.pitch_deg = 0;  // the tether hangs plumb
     robot.hang(level, uav.tether_m());
+    // Paid out far enough: it touches down and sits on the terrain under it,
+    // tilting with it, instead of passing through the ground.
+    if (terrain) {
+      const Eigen::Vector3d base = robot.pose().base_center_m;
+      Robot landed = robot;
+      landed.place(terrain, base.x(), base.y(), robot.pose().heading_deg);
+      if (landed.pose().base_center_m.z() >= base.z()) robot = std::move(landed);
+    }
   }
 }
 

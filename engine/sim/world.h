@@ -25,7 +25,8 @@ struct World {
   // robot. Fails with a message on an invalid spec (unknown tag family...).
   static Expected<World> build(const SceneSpec& spec);
 
-  // Advances the UAV and keeps a hanging robot on the tether below it.
+  // Advances the UAV and keeps a hanging robot on the tether below it; a
+  // hanging robot lowered to the ground touches down there (state kOnGround).
   void step(double dt_s);
 };
 

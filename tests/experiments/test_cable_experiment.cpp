@@ -28,6 +28,19 @@ TEST(CableExperiment, PerpendicularCableIsFoundInBothViews) {
   EXPECT_EQ(r.false_cables_view1 + r.false_cables_view2, 0);
 }
 
+// Table 3.2's Cross_45_1: of two crossing cables, the one along the baseline
+// is hidden in view one while the other is found; the rotation reveals it.
+TEST(CableExperiment, CrossingCablesBaselineOneHiddenUntilTheRotation) {
+  const CableCaseResult r = run({"Cross_45_1", {{179, 1.09}, {50, 0.74}}});
+  ASSERT_EQ(r.cables.size(), 2u);
+  EXPECT_FALSE(r.cables[0].found_view1);
+  EXPECT_TRUE(r.cables[0].found_view2);
+  EXPECT_TRUE(r.cables[0].hidden_warning);
+  EXPECT_TRUE(r.cables[1].found_view1);
+  EXPECT_FALSE(r.any_missed());
+  EXPECT_EQ(r.false_cables_view1 + r.false_cables_view2, 0);
+}
+
 TEST(CableExperiment, NoCableAndAGroundCableReportNothing) {
   const CableCaseResult none = run({"none", {}});
   EXPECT_EQ(none.false_cables_view1 + none.false_cables_view2, 0);

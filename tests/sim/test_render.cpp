@@ -91,6 +91,32 @@ TEST(Render, NadirSeesTagOnRobot) {
   EXPECT_GT(hi, 170);
 }
 
+// Airframe vibration during the exposure smears the tracking camera's image.
+TEST(Render, NadirIsMotionBlurredOnlyUnderVibration) {
+  SceneSpec spec = small_scene("flat_no_cables");
+  spec.robot_placement.state = RobotState::kOnGround;
+  spec.nadir.width_px = 320;
+  spec.nadir.height_px = 180;
+  spec.nadir.exposure_ms = 20;
+  spec.uav.vibration_amplitude_deg = 1.0;
+  RenderOptions clean;
+  clean.noise = false;  // sensor noise would hide the loss of detail
+  auto sharpness = [&](bool vibration) {
+    SceneSpec s = spec;
+    s.uav.vibration_enabled = vibration;
+    const World w = build(s);
+    cv::Mat grey, lap;
+    cv::cvtColor(render_nadir(w, clean).image, grey, cv::COLOR_BGR2GRAY);
+    cv::Laplacian(grey, lap, CV_32F);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(lap, mean, sd);
+    return sd[0];
+  };
+  const double still = sharpness(false), shaken = sharpness(true);
+  EXPECT_LT(shaken, 0.8 * still) << "still " << still << " shaken " << shaken;
+  EXPECT_GT(shaken, 0.2 * still) << "blurred, not wiped out";
+}
+
 struct StereoResult {
   PointCloud cloud;
   Pinhole cam;
