@@ -17,6 +17,7 @@
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
 #include "mission/sim/sim_devices.h"
+#include "mission/sim/sim_mission_info.h"
 #include "mission/step_guidance.h"
 
 namespace nadir::cli {
@@ -58,7 +59,8 @@ void print_guidance(const MissionModel& m) {
 bool ask_operator(Mission& mission, SimDevices& sim) {
   const MissionModel& m = mission.model();
   const StepGuidance g = step_guidance(m);
-  std::fprintf(stderr, "  [Enter] %s | ack | cell R C | override REASON | drive F T | wait S | "
+  std::fprintf(stderr,
+               "  [Enter] %s | ack | cell R C | override REASON | drive F T | wait S | "
                "abort REASON | help\n> ",
                g.primary_label.empty() ? "wait" : g.primary_label.c_str());
   std::string line;
@@ -77,7 +79,8 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
     std::istringstream(rest) >> r >> c;
     if (!mission.choose_cell(r, c)) std::fprintf(stderr, "  cannot choose cell %d %d now\n", r, c);
   } else if (command == "override") {
-    if (!mission.override_site(rest)) std::fprintf(stderr, "  override needs a reason and a site\n");
+    if (!mission.override_site(rest))
+      std::fprintf(stderr, "  override needs a reason and a site\n");
   } else if (command == "abort") {
     mission.abort(rest.empty() ? "operator abort" : rest);
   } else if (command == "drive") {
@@ -85,7 +88,8 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
     std::istringstream(rest) >> f >> t;
     sim.drive_robot(f, t);
   } else if (command != "wait") {
-    std::fprintf(stderr, "  commands: Enter = primary action; ack; cell R C; override REASON; "
+    std::fprintf(stderr,
+                 "  commands: Enter = primary action; ack; cell R C; override REASON; "
                  "drive FORWARD_M_S TURN_DEG_S; wait SECONDS; abort REASON\n");
   }
   return true;
@@ -113,9 +117,10 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
           {"mission_id", mission.mission_id()},
           {"archive", archive},
           {"duration_s", m.t_s},
-          {"site", m.site.row >= 0 ? nlohmann::json{{"row", m.site.row}, {"col", m.site.col},
-                                                     {"clearance_m", m.site.clearance_m},
-                                                     {"recommended", m.site.recommended}}
+          {"site", m.site.row >= 0 ? nlohmann::json{{"row", m.site.row},
+                                                    {"col", m.site.col},
+                                                    {"clearance_m", m.site.clearance_m},
+                                                    {"recommended", m.site.recommended}}
                                    : nlohmann::json(nullptr)},
           {"cables_per_view", cables},
           {"measured_rotation_deg", m.measured_rotation_deg},
@@ -131,18 +136,20 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
 
 void print_summary(const nlohmann::json& s) {
   std::fprintf(stderr, "\nMission %s (id %lld, %.1f s of mission time)\n",
-               s["outcome"].get<std::string>().c_str(), (long long)s["mission_id"].get<std::int64_t>(),
-               s["duration_s"].get<double>());
+               s["outcome"].get<std::string>().c_str(),
+               (long long)s["mission_id"].get<std::int64_t>(), s["duration_s"].get<double>());
   if (!s["site"].is_null())
     std::fprintf(stderr, "  site: cell (%d, %d), clearance %.2f m%s\n", s["site"]["row"].get<int>(),
                  s["site"]["col"].get<int>(), s["site"]["clearance_m"].get<double>(),
                  s["site"]["recommended"].get<bool>() ? " (recommended)" : "");
-  std::fprintf(stderr, "  cables: %d in view 1, %d in view 2 (measured image rotation %.1f deg); "
+  std::fprintf(stderr,
+               "  cables: %d in view 1, %d in view 2 (measured image rotation %.1f deg); "
                "%d hidden-cable warning(s)\n",
                s["cables_per_view"][0].get<int>(), s["cables_per_view"][1].get<int>(),
                s["measured_rotation_deg"].get<double>(), s["hidden_cable_warnings"].get<int>());
   const auto& t = s["track"];
-  std::fprintf(stderr, "  track: %zu samples, %.0f %% detected, mean range %.2f m, max offset %.2f m\n",
+  std::fprintf(stderr,
+               "  track: %zu samples, %.0f %% detected, mean range %.2f m, max offset %.2f m\n",
                t["samples"].get<std::size_t>(), 100 * t["detection_rate"].get<double>(),
                t["mean_range_m"].get<double>(), t["max_offset_m"].get<double>());
   std::fprintf(stderr, "  archive: %s\n", s["archive"].get<std::string>().c_str());
@@ -158,8 +165,9 @@ int run_mission(const MissionOptions& o) {
     return fail_bad_input("mission: --resume and --close-interrupted exclude each other");
   if (o.close_id != 0) return close_interrupted(o);
   if (!o.sim)
-    return fail_bad_input("mission: only simulated missions run headless; pass --sim "
-                          "(real devices are driven from the console: nadir --help)");
+    return fail_bad_input(
+        "mission: only simulated missions run headless; pass --sim "
+        "(real devices are driven from the console: nadir --help)");
   if (o.resume_id != 0) return resume_mission(o);
   auto sim = SimDevices::create({o.scene, o.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
@@ -173,15 +181,7 @@ int run_mission(const MissionOptions& o) {
   config.operator_name = o.operator_name;
   if (o.automatic) config.control_period_s = 0.5;  // fewer rendered frames, same decisions
   Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
-  MissionInfo info;
-  info.name = "sim " + o.scene + " seed " + std::to_string(o.seed);
-  info.operator_name = o.operator_name;
-  info.scene = o.scene;
-  info.seed = o.seed;
-  info.config_json = nlohmann::json{{"analysis", analysis_params_to_json(config.analysis)},
-                                    {"rotation_deg", config.rotation_deg},
-                                    {"scene", nlohmann::json::parse((*sim)->scene_json())}}
-                         .dump();
+  const MissionInfo info = sim_mission_info("sim", o.scene, o.seed, config, **sim);
   if (Status s = mission.open(info); !s) return fail_bad_input(s.error().message);
 
   return drive_mission(mission, **sim, clock, **store, o, archive);
@@ -191,11 +191,13 @@ int run_mission(const MissionOptions& o) {
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive) {
   SimDevices* devices = &sim;
-  AutoOperator auto_operator(mission, [devices](double f, double t) { devices->drive_robot(f, t); });
+  AutoOperator auto_operator(mission,
+                             [devices](double f, double t) { devices->drive_robot(f, t); });
   std::size_t printed = 0;
   MissionState shown = MissionState::Aborted;
   while (!is_terminal(mission.model().state)) {
-    for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
+    for (; printed < mission.model().log.size(); ++printed)
+      print_event(mission.model().log[printed]);
     if (mission.model().state != shown) {
       shown = mission.model().state;
       print_guidance(mission.model());
@@ -208,14 +210,16 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
       auto_operator.act();
     } else {
       const StepGuidance g = step_guidance(mission.model());
-      const bool operator_turn = g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
+      const bool operator_turn =
+          g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
       if (operator_turn && !ask_operator(mission, sim)) mission.abort("operator input closed");
     }
     clock.advance(kTickS);
     mission.update();
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
-  if (Status s = store.flush(); !s) std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
+  if (Status s = store.flush(); !s)
+    std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
   const nlohmann::json summary = summary_json(mission, archive);
   print_summary(summary);
   if (!o.json_out.empty())
@@ -238,9 +242,8 @@ Expected<ArchivedMission> load_open_mission(const std::string& archive, std::int
 
 MissionConfig config_of(const ArchivedMission& m, const MissionOptions& o) {
   MissionConfig config;
-  config.operator_name = o.operator_option && o.operator_option->count() > 0
-                             ? o.operator_name
-                             : m.info.operator_name;
+  config.operator_name =
+      o.operator_option && o.operator_option->count() > 0 ? o.operator_name : m.info.operator_name;
   if (o.automatic) config.control_period_s = 0.5;  // as the original run
   const auto json = nlohmann::json::parse(m.info.config_json, nullptr, false);
   if (json.is_object()) {

@@ -11,15 +11,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
 
 #include "db/sqlite_mission_store.h"
-#include "engine/analysis/analysis_json.h"
 #include "mission/clock.h"
 #include "mission/mission.h"
 #include "mission/sim/sim_devices.h"
+#include "mission/sim/sim_mission_info.h"
 #include "ui/console.h"
 #include "ui/console_options.h"
 #include "ui/style.h"
@@ -177,15 +176,7 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   config.operator_name = options.operator_name;
   auto mission = std::make_unique<Mission>((*sim)->devices(), **store, clock, config,
                                            /*synchronous_work=*/false);
-  MissionInfo info;
-  info.name = "console " + options.scene + " seed " + std::to_string(options.seed);
-  info.operator_name = options.operator_name;
-  info.scene = options.scene;
-  info.seed = options.seed;
-  info.config_json = nlohmann::json{{"analysis", analysis_params_to_json(config.analysis)},
-                                    {"rotation_deg", config.rotation_deg},
-                                    {"scene", nlohmann::json::parse((*sim)->scene_json())}}
-                         .dump();
+  const MissionInfo info = sim_mission_info("console", options.scene, options.seed, config, **sim);
   if (Status s = mission->open(info); !s) {
     std::fprintf(stderr, "nadir: %s: %s\n", archive.c_str(), s.error().message.c_str());
     return 2;

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sys/wait.h>
 
 #include "engine/cloud/cloud_file.h"
+#include "tests/support/cli_test.h"
 #include "tests/support/synthetic_cloud.h"
 
 namespace nadir {
@@ -17,38 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using testing::CliRun;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("nadir-cli-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string(NADIR_BIN_DIR) + "/nadir-cli " + args + " >" +
-                                out.string() + " 2>" + err.string();
-    const int raw = std::system(command.c_str());
-    CliRun r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
   std::string write_cloud(const std::string& name, const nadir::testing::SyntheticScene& scene) {
     const std::string path = (dir_ / name).string();
     EXPECT_TRUE(save_cloud(path, nadir::testing::make_synthetic_cloud(scene)).ok());
@@ -59,12 +31,12 @@ class CliTest : public ::testing::Test {
     nadir::testing::SyntheticScene s;
     s.altitude_m = 1.8;
     s.hole_fraction = 0.1;
-    s.cables.push_back({.center_x_m = 0.1, .orientation_deg = orientation_deg, .height_m = 0.7,
+    s.cables.push_back({.center_x_m = 0.1,
+                        .orientation_deg = orientation_deg,
+                        .height_m = 0.7,
                         .invisible = invisible});
     return s;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CliTest, AnalyzeWritesTheDocumentedJsonAndAnOverlay) {

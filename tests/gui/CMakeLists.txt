@@ -1,4 +1,12 @@
 # GUI tests: the real `nadir` window under Xvfb, driven with xdotool.
+# gui_mission flies a whole mission and leaves its archive for gui_replay,
+# which replays it in supervisor mode (the gui_archive fixture orders them).
+# Exit status 77: a tool (Xvfb, xdotool, ImageMagick, sqlite3, python3) is missing.
 add_test(NAME gui_mission
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_mission_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(gui_mission PROPERTIES LABELS gui TIMEOUT 180)
+set_tests_properties(gui_mission PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77
+                     FIXTURES_SETUP gui_archive)
+add_test(NAME gui_replay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_replay_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(gui_replay PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED gui_archive)

@@ -11,20 +11,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_test.h"
+
 namespace nadir::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 double orientation_distance_deg(double a, double b) {
   const double d = std::fmod(std::abs(a - b), 180.0);
@@ -37,39 +29,9 @@ int lines(const std::string& s) {
   return n;
 }
 
-class SimCaptureCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("nadir-sim-capture-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    const fs::path bin = fs::path(NADIR_BIN_DIR) / "nadir-cli";
-    ASSERT_TRUE(fs::exists(bin)) << bin << " is missing: build the nadir-cli target first";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string(NADIR_BIN_DIR) + "/nadir-cli " + args + " >" +
-                                out.string() + " 2>" + err.string();
-    const int raw = std::system(command.c_str());
-    CliRun r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-
-  fs::path dir_;
-};
+using SimCaptureCli = testing::CliTest;
+using testing::CliRun;
+using testing::slurp;
 
 // A small site (fast to build) with two elevated cables well away from the
 // baseline direction, one at each of the thesis' distances, plus a cable on

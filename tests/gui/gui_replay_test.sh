@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# gui_replay: the console's supervisor mode (nadir --replay) on its own Xvfb,
+# over the archive gui_mission left behind: the mission list (a click picks
+# the mission, Enter opens it), Space plays, ] and [ step through the events
+# in the order the archive recorded them, the overlay is drawn again at
+# ChooseSite, operator keys change nothing, and the archive file is unchanged.
+#
+# Usage: gui_replay_test.sh BUILD_DIR   (ctest passes ${CMAKE_BINARY_DIR};
+# the gui_archive fixture runs gui_mission first). Screenshots go to
+# BUILD_DIR/gui-artifacts/replay/. Exit 0 passed, 1 failed, 77 skipped.
+# shellcheck source-path=SCRIPTDIR disable=SC2034
+set -uo pipefail
+
+TEST=gui_replay
+BUILD=$(cd "${1:?usage: gui_replay_test.sh BUILD_DIR}" && pwd)
+ARCHIVE=$BUILD/gui-artifacts/mission.db
+ART=$BUILD/gui-artifacts/replay
+# shellcheck source=gui_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/gui_lib.sh"
+gui_setup
+[[ -f $ARCHIVE ]] || fail "no archive $ARCHIVE: run gui_mission first (ctest -R gui_ pulls it in)"
+DB=$TMP/replay.db
+cp "$ARCHIVE" "$DB"
+md5_before=$(md5sum <"$DB")
+MISSION=$(sql "SELECT id FROM missions WHERE outcome = 'completed' ORDER BY id DESC LIMIT 1")
+[[ -n $MISSION ]] || fail "$ARCHIVE holds no completed mission"
+events_before=$(sql "SELECT COUNT(*) FROM events")
+mapfile -t expected < <(sql "SELECT state FROM events WHERE mission_id = $MISSION
+  AND kind = 'transition' ORDER BY seq")
+log "mission $MISSION: ${#expected[@]} transitions: ${expected[*]}"
+
+# --- 1. The mission list: click the mission, Enter opens it -------------------------
+start_xvfb
+start_nadir --replay "$DB"
+wait_state missions
+t0=$EPOCHREALTIME
+while :; do  # the row of the mission: its green "completed"
+  read -r _ row_y n < <(REGION="0 $WIDTH 0 874" shot list green)
+  ((n > 0)) && break
+  older_than "$t0" "$STEP_TIMEOUT" && fail "no completed mission in the list on screen"
+  sleep 0.3
+done
+click_at 600 "$row_y"
+# Held as a person presses it: the list reads Enter from ImGui's key state,
+# which misses a press and release within one frame (xdotool's tap).
+DISPLAY=$DISP xdotool keydown --window "$WIN" Return || fail "xdotool keydown Return"
+sleep 0.25
+DISPLAY=$DISP xdotool keyup --window "$WIN" Return || fail "xdotool keyup Return"
+pointer_away
+wait_state Idle
+[[ $(title) == "Nadir replay - Idle - mission $MISSION" ]] || fail "replay title '$(title)'"
+screenshot replay-start
+
+# --- 2. Space plays, Space pauses ------------------------------------------------
+key space
+wait_state "${expected[1]}"
+key space
+log "played to ${expected[1]}, paused"
+
+# --- 3. ] steps through the events: the states come in the recorded order --------
+# Each ] goes to the next event; most events (alarms, notes, decisions) keep
+# the state, so a press changes the title at most once.
+index_of() {
+  local i
+  for i in "${!expected[@]}"; do [[ ${expected[$i]} == "$1" ]] && echo "$i" && return; done
+  echo -1
+}
+last=$(state_of "$(title)")
+i=$(index_of "$last")
+((i >= 1)) || fail "paused in '$last', not a state of the mission"
+presses=0
+checked_choose_site=0
+while [[ $last != Done ]]; do
+  key bracketright
+  presses=$((presses + 1))
+  ((presses <= 200)) || fail "200 presses of ] and still in $last"
+  t0=$EPOCHREALTIME
+  state=$last
+  while [[ $state == "$last" ]] && ! older_than "$t0" 0.5; do
+    sleep 0.1
+    state=$(state_of "$(title)")
+  done
+  [[ $state == "$last" ]] && continue
+  i=$((i + 1))
+  [[ $state == "${expected[$i]:-}" ]] ||
+    fail "] went from $last to $state; the archive has ${expected[$i]:-nothing} next"
+  log "] x$presses: $state"
+  last=$state
+  if [[ $state == ChooseSite ]]; then
+    wait_overlay replay-choose-site
+    log "overlay: $TEAL teal px, $RED red px (the captures re-analysed)"
+    # Read-only: Enter (accept), K and Ctrl+K (acknowledge) change nothing.
+    key Return k ctrl+k
+    t0=$EPOCHREALTIME
+    while ! older_than "$t0" 1; do
+      [[ $(state_of "$(title)") == ChooseSite ]] || fail "Enter in replay left ChooseSite: $(title)"
+      sleep 0.2
+    done
+    checked_choose_site=1
+  fi
+done
+((checked_choose_site)) || fail "the replay never showed ChooseSite"
+((i == ${#expected[@]} - 1)) || fail "reached Done after ${expected[$i]}, not at the end"
+screenshot replay-done
+
+# --- 4. [ goes back one event: the last decision, still tracking ---------------
+key bracketleft
+wait_state Track
+key bracketright
+wait_state Done
+log "[ back to Track, ] again to Done"
+
+# --- 5. Quit; the archive is as it was -------------------------------------------
+quit_nadir
+[[ $(md5sum <"$DB") == "$md5_before" ]] || fail "the replay changed the archive file"
+[[ $(sql "SELECT COUNT(*) FROM events") == "$events_before" ]] || fail "the replay added events"
+echo "gui_replay: PASS in $(since "$START") s"
