@@ -60,6 +60,26 @@ MissionState state_of(const ArchivedEvent& e, const nlohmann::json& data) {
   return MissionState::Idle;
 }
 
+// The archived cloud (PLY) holds colours only where stereo matched; the
+// views draw the whole reference image, as the operator saw it, so it comes
+// from the archived left image (the rectified one in the live cloud differs
+// from it only by the calibration's small distortion).
+void fill_reference_image(PointCloud& cloud, const cv::Mat& left_bgr) {
+  if (left_bgr.empty() || left_bgr.type() != CV_8UC3 || left_bgr.cols != cloud.width ||
+      left_bgr.rows != cloud.height)
+    return;
+  cloud.image.width = cloud.width;
+  cloud.image.height = cloud.height;
+  cloud.image.rgb.resize(std::size_t(cloud.width) * std::size_t(cloud.height) * 3);
+  std::uint8_t* out = cloud.image.rgb.data();
+  for (int i = 0; i < left_bgr.rows; ++i)
+    for (const cv::Vec3b& p : cv::Mat_<cv::Vec3b>(left_bgr.row(i))) {
+      *out++ = p[2];
+      *out++ = p[1];
+      *out++ = p[0];
+    }
+}
+
 }  // namespace
 
 struct ReplayTimeline::Cache {
@@ -85,7 +105,8 @@ ReplayTimeline::ReplayTimeline(ArchivedMission mission)
   c.rotation_deg = value_or<double>(config, "rotation_deg", 45);
   if (config.contains("scene") && config["scene"].is_object() &&
       config["scene"].contains("stereo") && config["scene"]["stereo"].is_object())
-    c.reference_camera_right_m = -0.5 * value_or<double>(config["scene"]["stereo"], "baseline_m", 0);
+    c.reference_camera_right_m =
+        -0.5 * value_or<double>(config["scene"]["stereo"], "baseline_m", 0);
   if (config.contains("analysis")) {
     auto params = analysis_params_from_json(config["analysis"], "mission config");
     if (params) c.fallback_params = *params;
@@ -186,42 +207,44 @@ std::shared_ptr<const CaptureOutcome> ReplayTimeline::decoded_capture(std::size_
     c.discrepancies.push_back(what + ": a stereo image is missing or not a PNG");
   out->capture.pose = r.pose;
   out->capture.reference_camera_right_m = c.reference_camera_right_m;
+  fill_reference_image(out->capture.cloud, out->capture.left_bgr);
 
   // The analysis is deterministic: re-running it with the recorded
   // parameters gives what the operator saw, without storing every cell twice.
   const int a = capture_analysis_[k];
   nlohmann::json stored;
   if (a < 0) {
-    c.discrepancies.push_back(what + ": no analysis stored; analysed with the mission's parameters");
+    c.discrepancies.push_back(what +
+                              ": no analysis stored; analysed with the mission's parameters");
   } else {
     const AnalysisRecord& record = mission_.analyses[std::size_t(a)];
     const nlohmann::json params_json = nlohmann::json::parse(record.params_json, nullptr, false);
     auto params = analysis_params_from_json(params_json, what + " analysis parameters");
-    if (params) c.params[k] = *params;
-    else c.discrepancies.push_back(params.error().message);
+    if (params)
+      c.params[k] = *params;
+    else
+      c.discrepancies.push_back(params.error().message);
     stored = parse_or_empty(record.result_json);
   }
   out->analysis = analyze_cloud(out->capture.cloud, c.params[k]);
 
   if (!stored.empty()) {
     const SiteAnalysis& now = out->analysis;
-    const std::size_t stored_cables = stored.contains("cables") && stored["cables"].is_array()
-                                          ? stored["cables"].size()
-                                          : 0;
+    const std::size_t stored_cables =
+        stored.contains("cables") && stored["cables"].is_array() ? stored["cables"].size() : 0;
     if (stored_cables != now.cables.cables.size())
       c.discrepancies.push_back(what + ": re-analysis finds " +
-                                std::to_string(now.cables.cables.size()) + " cable(s), the archive " +
-                                std::to_string(stored_cables));
+                                std::to_string(now.cables.cables.size()) +
+                                " cable(s), the archive " + std::to_string(stored_cables));
     const nlohmann::json site = stored.value("site", nlohmann::json::object());
     const bool found = value_or<bool>(site, "found", false);
-    if (found != now.site.found ||
-        (found && (value_or<int>(site, "row", -1) != now.site.row ||
-                   value_or<int>(site, "col", -1) != now.site.col)))
+    if (found != now.site.found || (found && (value_or<int>(site, "row", -1) != now.site.row ||
+                                              value_or<int>(site, "col", -1) != now.site.col)))
       c.discrepancies.push_back(
           what + ": re-analysis recommends " +
-          (now.site.found ? "cell (" + std::to_string(now.site.row) + ", " +
-                                std::to_string(now.site.col) + ")"
-                          : std::string("no site")) +
+          (now.site.found
+               ? "cell (" + std::to_string(now.site.row) + ", " + std::to_string(now.site.col) + ")"
+               : std::string("no site")) +
           ", the archive " +
           (found ? "cell (" + std::to_string(value_or<int>(site, "row", -1)) + ", " +
                        std::to_string(value_or<int>(site, "col", -1)) + ")"
@@ -290,12 +313,13 @@ MissionModel ReplayTimeline::model_at(double t_s) const {
           site = {value_or<int>(data, "row", -1), value_or<int>(data, "col", -1),
                   value_or<bool>(data, "inside_largest_region", false),
                   value_or<bool>(data, "recommended", false)};
-        } else if (data.empty() && (m.state == MissionState::Capture1 ||
-                                    m.state == MissionState::Capture2)) {
+        } else if (data.empty() &&
+                   (m.state == MissionState::Capture1 || m.state == MissionState::Capture2)) {
           capture_failed = false;  // the operator retried the capture
         }
         break;
-      default: break;
+      default:
+        break;
     }
   }
 
@@ -348,8 +372,8 @@ MissionModel ReplayTimeline::model_at(double t_s) const {
     if (s.t_s <= t) m.track.push_back(s);
 
   if ((m.state == MissionState::Capture1 || m.state == MissionState::Capture2) && !capture_failed)
-    m.busy = "Capturing stereo pair " +
-             std::string(m.state == MissionState::Capture1 ? "1" : "2") + " and analysing it";
+    m.busy = "Capturing stereo pair " + std::string(m.state == MissionState::Capture1 ? "1" : "2") +
+             " and analysing it";
   return m;
 }
 

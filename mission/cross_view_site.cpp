@@ -1,6 +1,10 @@
 // Cables seen only before the rotation become hazards of the site chosen after it.
 #include "mission/cross_view_site.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "engine/analysis/site_analysis.h"
 #include "mission/robot_cell.h"
 
@@ -15,11 +19,11 @@ GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutco
   return {de * b.right_e + dn * b.right_n, -(de * b.fwd_e + dn * b.fwd_n)};
 }
 
-SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
-                                               const CaptureOutcome& second,
-                                               const CableViewComparison& comparison) {
-  const SiteAnalysis& site_view = second.analysis;
-  std::vector<GroundPoint> hazards = cable_hazards(site_view.grid, site_view.cables.cables);
+std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
+                                                  const CaptureOutcome& second,
+                                                  const CableViewComparison& comparison) {
+  std::vector<GroundPoint> hazards =
+      cable_hazards(second.analysis.grid, second.analysis.cables.cables);
   std::vector<Cable> first_only;
   for (const HiddenCable& h : comparison.hidden)
     if (h.view == 1 && h.cable_index >= 0 &&
@@ -27,7 +31,23 @@ SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
       first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
   for (const GroundPoint& p : cable_hazards(first.analysis.grid, first_only))
     hazards.push_back(transfer_ground_point(first, second, p));
-  return recommend_site(site_view.grid, site_view.traversability, hazards);
+  return hazards;
+}
+
+double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
+                       const CableViewComparison& comparison, int row, int col) {
+  const CellPlane& cell = second.analysis.grid.at(row, col);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const GroundPoint& p : cross_view_cable_hazards(first, second, comparison))
+    nearest = std::min(nearest, std::hypot(p.x_m - cell.centroid_x_m, p.y_m - cell.centroid_y_m));
+  return nearest;
+}
+
+SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
+                                               const CaptureOutcome& second,
+                                               const CableViewComparison& comparison) {
+  return recommend_site(second.analysis.grid, second.analysis.traversability,
+                        cross_view_cable_hazards(first, second, comparison));
 }
 
 }  // namespace nadir

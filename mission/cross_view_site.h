@@ -3,6 +3,8 @@
 // to the baseline in view 2 is invisible there but no less in the way).
 #pragma once
 
+#include <vector>
+
 #include "engine/cables/cable_views.h"
 #include "engine/terrain/site.h"
 #include "mission/mission_model.h"
@@ -14,6 +16,17 @@ namespace nadir {
 // the two captures were taken from.
 GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutcome& to,
                                   GroundPoint p);
+
+// The cable ground points of both views in `second`'s camera frame: its own
+// cables and every cable the comparison found in view 1 only.
+std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
+                                                  const CaptureOutcome& second,
+                                                  const CableViewComparison& comparison);
+
+// Distance (m) from the centre of `second`'s cell to the nearest of those
+// points; infinity when there is none.
+double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
+                       const CableViewComparison& comparison, int row, int col);
 
 // The recommendation on `second`'s grid with `second`'s cables plus every
 // cable of `first` that the comparison found in view 1 only.

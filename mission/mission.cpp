@@ -203,6 +203,7 @@ bool Mission::choose_cell(int row, int col) {
   model_.site = {row, col, r.found && r.row == row && r.col == col, t.region_of_cell[i] == largest,
                  0};
   if (model_.site.recommended) model_.site.clearance_m = r.clearance_m;
+  warn_if_near_cable(row, col);
   const nlohmann::json data = {{"row", row},
                                {"col", col},
                                {"inside_largest_region", model_.site.inside_largest_region},
@@ -214,6 +215,18 @@ bool Mission::choose_cell(int row, int col) {
              (model_.site.inside_largest_region ? "" : " outside the largest traversable region"),
          data.dump());
   return true;
+}
+
+void Mission::warn_if_near_cable(int row, int col) {
+  const CaptureOutcome *first = model_.capture(1), *second = model_.capture(2);
+  if (!first || !second || !model_.cable_views) return;
+  const double d = nearest_cable_m(*first, *second, *model_.cable_views, row, col);
+  if (d >= config_.min_cable_distance_m) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "Chosen cell (%d, %d) is %.2f m from a cable (keep %.2f m)", row,
+                col, d, config_.min_cable_distance_m);
+  raise_alarm("site-near-cable:" + std::to_string(row) + ":" + std::to_string(col),
+              AlarmSeverity::Caution, text);
 }
 
 bool Mission::accept_site() {

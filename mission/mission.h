@@ -79,6 +79,7 @@ class Mission final : public MissionControl {
   void start_capture(int index);
   void collect_capture();
   void update_rotate();
+  void warn_if_near_cable(int row, int col);
   void start_lowering();
   void update_lower();
   void update_track();

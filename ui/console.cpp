@@ -121,7 +121,13 @@ void Console::apply(Action a) {
 void Console::handle_keys(std::span<const KeyPress> keys) {
   const ImGuiIO& io = ImGui::GetIO();
   // A text field (abort or override reason) owns the keyboard.
-  if (io.WantTextInput || mission_panel_.dialog_open()) return;
+  if (io.WantTextInput || mission_panel_.dialog_open()) {
+    if (setup_.drive_robot && (drive_forward_ != 0 || drive_turn_ != 0)) {
+      setup_.drive_robot(0, 0);  // a held arrow must not keep the robot going
+      drive_forward_ = drive_turn_ = 0;
+    }
+    return;
+  }
   for (const KeyPress& k : keys)
     if (const auto action = action_for_key(k.key, (k.mods & GLFW_MOD_CONTROL) != 0)) apply(*action);
   drive();

@@ -12,8 +12,14 @@ Layout compute_layout(float width, float height, float alarm_height, float repla
   const float top = std::min(alarm_height, height * 0.4f);
   const float replay_h = std::min(replay_height, height * 0.3f);
   const float body_h = std::max(0.0f, height - top - replay_h - status_h);
-  const float left_w = std::clamp(width * 0.22f, 260.0f, 380.0f);
-  const float right_w = std::clamp(width * 0.24f, 280.0f, 420.0f);
+  float left_w = std::clamp(width * 0.22f, 260.0f, 380.0f);
+  float right_w = std::clamp(width * 0.24f, 280.0f, 420.0f);
+  // A narrow window: the side columns share it (the scene gets nothing).
+  if (left_w + right_w > width) {
+    const float k = width / (left_w + right_w);
+    left_w *= k;
+    right_w *= k;
+  }
   const float mid_w = std::max(0.0f, width - left_w - right_w);
   const float mission_h = body_h * 0.62f;
   l.alarms = {0, 0, width, top};

@@ -2,7 +2,6 @@
 // type "aborted", an operator's name or a date.
 #include "ui/mission_list_view.h"
 
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -34,7 +33,7 @@ bool mission_matches(const MissionSummary& m, const std::string& filter) {
 
 std::optional<std::int64_t> MissionListView::draw(const std::string& archive_path,
                                                   const std::vector<MissionSummary>& missions,
-                                                  const std::string& status) {
+                                                  const std::string& status, bool enter_pressed) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   begin_panel("Missions", {0, 0, size.x, size.y});
   ImGui::Text("Supervisor: missions in %s", archive_path.c_str());
@@ -45,8 +44,7 @@ std::optional<std::int64_t> MissionListView::draw(const std::string& archive_pat
   ImGui::SameLine();
   std::optional<std::int64_t> open;
   ImGui::BeginDisabled(selected_ < 0);
-  if (ImGui::Button("Open [Enter]") || (selected_ >= 0 && ImGui::IsKeyPressed(GLFW_KEY_ENTER)))
-    open = selected_;
+  if (ImGui::Button("Open [Enter]") || (selected_ >= 0 && enter_pressed)) open = selected_;
   ImGui::EndDisabled();
 
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders |

@@ -19,10 +19,12 @@ bool mission_matches(const MissionSummary& m, const std::string& filter);
 class MissionListView {
  public:
   // Draws over the whole window. `status` is shown above the list (loading,
-  // errors). Returns the mission to open, once, when the supervisor picks it.
+  // errors); `enter_pressed`: Enter was pressed this frame (from the key
+  // callback: ImGui 1.86 loses a tap within one frame). Returns the mission
+  // to open, once, when the supervisor picks it.
   std::optional<std::int64_t> draw(const std::string& archive_path,
                                    const std::vector<MissionSummary>& missions,
-                                   const std::string& status);
+                                   const std::string& status, bool enter_pressed);
 
  private:
   std::string filter_;

@@ -186,7 +186,8 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
   if (hovered) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     const double col = (mouse.x - p0.x) / scale, row = (mouse.y - p0.y) / scale;
-    const int index = cell_at_pixel(g, row, col);
+    // Pixel centres are at integer coordinates; the screen's are at +0.5.
+    const int index = cell_at_pixel(g, row - 0.5, col - 0.5);
     if (index >= 0) {
       cell_rect(index, IM_COL32(255, 255, 0, 255), 2, false);
       const CellPlane& cell = g.cells[std::size_t(index)];

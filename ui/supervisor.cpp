@@ -80,9 +80,12 @@ void Supervisor::frame(double now_s, std::span<const Console::KeyPress> keys) {
     }
     return;
   }
-  for (const Console::KeyPress& k : keys)
+  bool enter = false;
+  for (const Console::KeyPress& k : keys) {
     if (k.key == GLFW_KEY_Q && (k.mods & GLFW_MOD_CONTROL)) quit_ = true;
-  if (auto id = list_.draw(setup_.archive_path, missions_, status_); id && !loading_.valid())
+    enter |= k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER;
+  }
+  if (auto id = list_.draw(setup_.archive_path, missions_, status_, enter); id && !loading_.valid())
     open_mission(*id);
 }
 

@@ -19,7 +19,8 @@ TEST(AlarmList, RepeatsCountInsteadOfDuplicating) {
 
 TEST(AlarmList, LatchedUntilAcknowledgedWithWhoAndWhen) {
   AlarmList alarms;
-  const int id = alarms.raise("hidden-cable", AlarmSeverity::Warning, "Hidden cable", 3, true).alarm->id;
+  const int id =
+      alarms.raise("hidden-cable", AlarmSeverity::Warning, "Hidden cable", 3, true).alarm->id;
   EXPECT_TRUE(alarms.any_blocking());
   EXPECT_FALSE(alarms.acknowledge(id + 1, "ann", 4));
   EXPECT_TRUE(alarms.acknowledge(id, "ann", 4));

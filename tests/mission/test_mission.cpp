@@ -90,8 +90,8 @@ TEST_F(MissionTest, RotateUsesTheMeasuredYawChange) {
   ASSERT_TRUE(run_until_state(MissionState::Capture2));
   EXPECT_NEAR(vehicle.state().pose.yaw_deg, 45, 2.0);
   ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
-  const double measured =
-      mission->model().capture(2)->capture.pose.yaw_deg - mission->model().capture(1)->capture.pose.yaw_deg;
+  const double measured = mission->model().capture(2)->capture.pose.yaw_deg -
+                          mission->model().capture(1)->capture.pose.yaw_deg;
   EXPECT_NEAR(mission->model().measured_rotation_deg, -measured, 1e-9);
 }
 
@@ -146,8 +146,8 @@ TEST_F(MissionTest, NoChooseSiteCommandsBeforeBothCaptures) {
 }
 
 TEST_F(MissionTest, AbortFromEveryState) {
-  const MissionState targets[] = {MissionState::Idle,     MissionState::Capture1,
-                                  MissionState::Rotate,   MissionState::Capture2,
+  const MissionState targets[] = {MissionState::Idle,       MissionState::Capture1,
+                                  MissionState::Rotate,     MissionState::Capture2,
                                   MissionState::ChooseSite, MissionState::Lower,
                                   MissionState::Track};
   for (MissionState target : targets) {
@@ -225,11 +225,13 @@ TEST_F(MissionTest, LostTrackRaisesACaution) {
   ASSERT_TRUE(mission->confirm());
   ASSERT_TRUE(run_until_state(MissionState::Track));
   tracker.detected = false;
-  ASSERT_TRUE(run_until([&] {
-    for (const Alarm* a : mission->model().alarms.unacknowledged())
-      if (a->key == "track-lost") return true;
-    return false;
-  }, 5));
+  ASSERT_TRUE(run_until(
+      [&] {
+        for (const Alarm* a : mission->model().alarms.unacknowledged())
+          if (a->key == "track-lost") return true;
+        return false;
+      },
+      5));
 }
 
 TEST_F(MissionTest, LowerTimeoutRaisesACaution) {

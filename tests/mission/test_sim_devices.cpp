@@ -83,7 +83,8 @@ TEST(SimDevices, RobotUnderACableIsTrackedWhileItDrives) {
     ASSERT_TRUE(obs.ok()) << obs.error().message;
     ++samples;
     detected += obs->detected;
-    if (k == 0) cv::imwrite(std::string(NADIR_BIN_DIR) + "/../sim_devices_cable.png", obs->frame_bgr);
+    if (k == 0)
+      cv::imwrite(std::string(NADIR_BIN_DIR) + "/../sim_devices_cable.png", obs->frame_bgr);
     EXPECT_EQ(obs->frame_bgr.size(), cv::Size(1280, 720)) << "the console gets whole frames";
     if (obs->detected) {
       EXPECT_NEAR(obs->range_m, v.state().pose.altitude_m - 0.2, 0.15);
@@ -98,8 +99,8 @@ TEST(SimDevices, RobotUnderACableIsTrackedWhileItDrives) {
       total_ms += obs->latency_ms;
     }
   }
-  std::printf("detected %d of %d, mean latency %.0f ms after acquisition (max %.0f ms)\n",
-              detected, samples, total_ms / (samples - 1), slowest_ms);
+  std::printf("detected %d of %d, mean latency %.0f ms after acquisition (max %.0f ms)\n", detected,
+              samples, total_ms / (samples - 1), slowest_ms);
   EXPECT_GE(detected, samples * 9 / 10);
   EXPECT_GT(max_command, 0.15) << "the robot drove ~0.8 m off: the UAV is asked to follow";
 }

@@ -126,7 +126,7 @@ TEST(Layout, PanelsTileTheWindow) {
 // Bug: below 540 px the two side columns (at least 260 + 280 px) no longer
 // fit, and the tracking panel reaches past the window's right edge (the
 // command line accepts --width 320). Enable once compute_layout shrinks them.
-TEST(Layout, DISABLED_PanelsTileNarrowWindows) {
+TEST(Layout, PanelsTileNarrowWindows) {
   expect_tiles(320, 240, 20);
   expect_tiles(480, 360, 20);
 }
