@@ -43,9 +43,14 @@ class ReplayPlayer final : public MissionControl {
   bool acknowledge(int) override { return false; }
   bool acknowledge_all() override { return false; }
   bool abort(const std::string&) override { return false; }
+  const AnalysisParams& analysis_params() const override { return params_; }
+  bool set_analysis_params(const AnalysisParams&) override { return false; }
+  std::string operator_name() const override { return timeline_.mission().info.operator_name; }
+  bool set_operator_name(const std::string&) override { return false; }
 
  private:
   ReplayTimeline timeline_;
+  AnalysisParams params_;  // the defaults: each analysis keeps its own record
   std::vector<double> event_times_;
   double t_s_ = 0, speed_ = 1;
   bool playing_ = false;

@@ -229,6 +229,22 @@ void Mission::warn_if_near_cable(int row, int col) {
               AlarmSeverity::Caution, text);
 }
 
+bool Mission::set_analysis_params(const AnalysisParams& params) {
+  if (model_.state != MissionState::Idle) return false;
+  config_.analysis = params;
+  record(EventKind::Decision, config_.operator_name + " changed the analysis parameters",
+         nlohmann::json{{"analysis", analysis_params_to_json(params)}}.dump());
+  return true;
+}
+
+bool Mission::set_operator_name(const std::string& name) {
+  if (name.empty() || name == config_.operator_name) return false;
+  record(EventKind::Decision, config_.operator_name + " handed over to " + name,
+         nlohmann::json{{"operator", name}}.dump());
+  config_.operator_name = name;
+  return true;
+}
+
 bool Mission::accept_site() {
   if (model_.state != MissionState::ChooseSite) return false;
   const auto blockers = site_blockers(model_);

@@ -51,6 +51,10 @@ class Mission final : public MissionControl {
   bool acknowledge(int alarm_id) override;
   bool acknowledge_all() override;
   bool abort(const std::string& reason) override;
+  const AnalysisParams& analysis_params() const override { return config_.analysis; }
+  bool set_analysis_params(const AnalysisParams& params) override;
+  std::string operator_name() const override { return config_.operator_name; }
+  bool set_operator_name(const std::string& name) override;
   bool finish();
 
   // Steps the vehicle, collects finished work, checks timeouts.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/analysis/analysis_params.h"
 #include "mission/mission_model.h"
 
 namespace nadir {
@@ -29,6 +30,13 @@ class MissionControl {
   virtual bool acknowledge(int alarm_id) = 0;
   virtual bool acknowledge_all() = 0;
   virtual bool abort(const std::string& reason) = 0;
+
+  // Settings. The analysis parameters change only before the mission starts
+  // (both captures must be analysed alike); the operator's name at any time.
+  virtual const AnalysisParams& analysis_params() const = 0;
+  virtual bool set_analysis_params(const AnalysisParams& params) = 0;
+  virtual std::string operator_name() const = 0;
+  virtual bool set_operator_name(const std::string& name) = 0;
 };
 
 }  // namespace nadir

@@ -41,6 +41,7 @@ void Console::apply(Action a) {
       break;
     case Action::Close:
       settings_.help = false;
+      settings_open_ = false;
       mission_panel_.close_dialogs();
       break;
     case Action::Quit:
@@ -106,6 +107,9 @@ void Console::apply(Action a) {
     case Action::ResetView:
       scene_.cloud_view().reset_view();
       break;
+    case Action::Settings:
+      settings_open_ = !settings_open_;
+      break;
     case Action::PlayPause:
       if (setup_.replay) setup_.replay->set_playing(!setup_.replay->playing());
       break;
@@ -165,6 +169,7 @@ void Console::frame(double now_s, std::span<const KeyPress> keys) {
   tracking_.draw(mission_.model(), l.tracking);
   if (setup_.replay) replay_bar_.draw(*setup_.replay, setup_.archive_path, l.replay);
   status_.draw(mission_, setup_.archive_path, fps_.fps(), l.status);
+  settings_panel_.draw(mission_, &settings_open_, display.x, display.y);
   help_.draw(settings_.help, display.x, display.y);
 }
 

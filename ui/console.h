@@ -16,6 +16,7 @@
 #include "ui/mission_panel.h"
 #include "ui/replay_bar.h"
 #include "ui/scene_view.h"
+#include "ui/settings_panel.h"
 #include "ui/status_bar.h"
 #include "ui/tracking_panel.h"
 #include "ui/vehicle_panel.h"
@@ -75,6 +76,8 @@ class Console {
   HelpOverlay help_;
   StatusBar status_;
   ReplayBar replay_bar_;
+  SettingsPanel settings_panel_;
+  bool settings_open_ = false;
 };
 
 }  // namespace nadir::ui

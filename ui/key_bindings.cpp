@@ -39,6 +39,8 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_SPACE, false, Action::PlayPause, "Space", "replay: play / pause"},
     {GLFW_KEY_LEFT_BRACKET, false, Action::PreviousEvent, "[ / ]", "replay: previous / next event"},
     {GLFW_KEY_RIGHT_BRACKET, false, Action::NextEvent, "", ""},
+    {GLFW_KEY_F10, false, Action::Settings, "F10",
+     "settings: analysis parameters (saved, loaded) and operator"},
 };
 
 constexpr HelpLine kExtra[] = {

@@ -38,6 +38,7 @@ enum class Action {
   PlayPause,      // Space (replay)
   PreviousEvent,  // [ (replay)
   NextEvent,      // ] (replay)
+  Settings,       // F10
 };
 
 struct KeyBinding {

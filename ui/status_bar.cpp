@@ -24,7 +24,7 @@ void StatusBar::draw(MissionControl& mission, const std::string& archive_path, d
   else
     ImGui::TextColored(kRedText, "Archive %s: %s (retrying)", archive_path.c_str(), error.c_str());
   ImGui::SameLine(0, 24);
-  ImGui::TextColored(kDimText, "? or H: keys");
+  ImGui::TextColored(kDimText, "? or H: keys   F10: settings");
   ImGui::End();
   ImGui::PopStyleVar();
 }

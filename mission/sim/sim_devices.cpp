@@ -116,8 +116,8 @@ class SimStereoSource : public StereoSource {
         calibration_(make_ideal_stereo_rig(spec.stereo.width_px, spec.stereo.height_px,
                                            spec.stereo.hfov_deg, spec.stereo.baseline_m)),
         // From just under the highest cable to just past the ground below the hover.
-        pipeline_(calibration_, stereo_params_for_depth_range(calibration_, 0.8,
-                                                               spec.uav.altitude_m + 0.7)),
+        pipeline_(calibration_,
+                  stereo_params_for_depth_range(calibration_, 0.8, spec.uav.altitude_m + 0.7)),
         baseline_m_(spec.stereo.baseline_m) {}
 
   Expected<StereoCapture> capture(const VehicleState&) override {
@@ -169,7 +169,8 @@ cv::Mat render_nadir_region(const sim::World& world, const sim::Pinhole& camera,
   crop.cy_px = camera.cy_px - region.y;
   const sim::NadirCameraSpec& n = world.spec.nadir;
   const bool blur = world.uav.spec().vibration_enabled && n.blur_samples > 1 && n.exposure_ms > 0;
-  if (!blur) return sim::render_view(world, crop, sim::nadir_camera_pose(world.uav.pose()), options, 3);
+  if (!blur)
+    return sim::render_view(world, crop, sim::nadir_camera_pose(world.uav.pose()), options, 3);
   options.noise = false;
   cv::Mat sum = cv::Mat::zeros(region.size(), CV_32FC3), sub, out;
   for (int k = 0; k < n.blur_samples; ++k) {
@@ -211,7 +212,10 @@ class SimTrackSource : public TrackSource {
   SimTrackSource(const SharedWorld& shared, const sim::SceneSpec& spec, TagDetector detector)
       : shared_(shared), spec_(spec) {
     RobotTrackerParams params;
-    params.roi_scale = 2.0;  // the robot moves < 0.1 m between samples: 0.5 edge of margin
+    // The tag and its ring (1.25 edges) and a little more: the tracker adds
+    // the motion it could not predict (3 sigma of its misses). Every pixel
+    // searched is ray-traced here.
+    params.roi_scale = 1.6;
     auto tracker = RobotTracker::create(std::move(detector), params);
     if (tracker)
       tracker_.emplace(std::move(tracker).value());
@@ -231,9 +235,8 @@ class SimTrackSource : public TrackSource {
     // Where the tag should appear, from what the vehicle reports (altitude,
     // tether): sizes the tracker's search under a cable when it has no track.
     const double robot_height_m = spec_.robot.size_m.z();
-    const double range_m = vehicle.robot_on_ground
-                               ? vehicle.pose.altitude_m - robot_height_m
-                               : std::max(0.3, vehicle.pose.tether_m);
+    const double range_m = vehicle.robot_on_ground ? vehicle.pose.altitude_m - robot_height_m
+                                                   : std::max(0.3, vehicle.pose.tether_m);
     tracker_->set_expected_edge_px(cam.f_px * spec_.robot.tag_size_m / std::max(0.3, range_m));
 
     // Only what the tracker will look at is rendered at full resolution

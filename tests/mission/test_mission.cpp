@@ -84,6 +84,27 @@ TEST_F(MissionTest, FullMissionVisitsEveryStateInOrder) {
   EXPECT_FALSE(stored.captures[0].cloud_blob.empty());
 }
 
+TEST_F(MissionTest, SettingsChangeParametersOnlyBeforeTheStartAndAreRecorded) {
+  AnalysisParams p;
+  p.terrain.robot_slope_limit_deg = 12;
+  ASSERT_TRUE(mission->set_analysis_params(p));
+  EXPECT_DOUBLE_EQ(mission->analysis_params().terrain.robot_slope_limit_deg, 12);
+  ASSERT_TRUE(mission->set_operator_name("bob"));
+  EXPECT_FALSE(mission->set_operator_name("")) << "a name is required";
+  ASSERT_TRUE(mission->start());
+  p.terrain.robot_slope_limit_deg = 15;
+  EXPECT_FALSE(mission->set_analysis_params(p)) << "both captures are analysed alike";
+  EXPECT_DOUBLE_EQ(mission->analysis_params().terrain.robot_slope_limit_deg, 12);
+  int decisions = 0;
+  for (const MissionEvent& e : store.mission(mission->mission_id()).events) {
+    if (e.kind != EventKind::Decision) continue;
+    const auto d = nlohmann::json::parse(e.data_json);
+    decisions += d.contains("analysis") && d["analysis"]["terrain"]["robot_slope_limit_deg"] == 12;
+    decisions += d.contains("operator") && d["operator"] == "bob";
+  }
+  EXPECT_EQ(decisions, 2);
+}
+
 TEST_F(MissionTest, RotateUsesTheMeasuredYawChange) {
   stereo.has_cable = false;
   ASSERT_TRUE(mission->start());

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ui/console_options.h"
+#include "ui/settings_panel.h"
 
 namespace nadir::ui {
 namespace {
@@ -127,6 +128,18 @@ TEST(ConsoleOptions, DefaultArchivePath) {
   EXPECT_EQ(default_archive_path("", "/home/ana"), "/home/ana/.local/share/nadir/missions.db");
   EXPECT_EQ(default_archive_path(nullptr, nullptr), "missions.db");
   EXPECT_EQ(default_archive_path("", ""), "missions.db");
+}
+
+}  // namespace
+}  // namespace nadir::ui
+
+namespace nadir::ui {
+namespace {
+
+TEST(DefaultSettingsPath, PrefersXdgThenHome) {
+  EXPECT_EQ(default_settings_path("/x", "/h"), "/x/nadir/analysis.json");
+  EXPECT_EQ(default_settings_path("", "/h"), "/h/.config/nadir/analysis.json");
+  EXPECT_EQ(default_settings_path(nullptr, nullptr), "nadir-analysis.json");
 }
 
 }  // namespace

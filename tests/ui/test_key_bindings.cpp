@@ -13,7 +13,7 @@ namespace nadir::ui {
 namespace {
 
 // Action's last enumerator: keep in step with ui/key_bindings.h.
-constexpr int kActionCount = int(Action::NextEvent) + 1;
+constexpr int kActionCount = int(Action::Settings) + 1;
 
 TEST(KeyBindings, EveryKeyIsBoundOnce) {
   std::set<std::pair<int, bool>> seen;
@@ -61,6 +61,7 @@ TEST(KeyBindings, ReplayKeys) {
   EXPECT_EQ(action_for_key(GLFW_KEY_SPACE, false), Action::PlayPause);
   EXPECT_EQ(action_for_key(GLFW_KEY_LEFT_BRACKET, false), Action::PreviousEvent);
   EXPECT_EQ(action_for_key(GLFW_KEY_RIGHT_BRACKET, false), Action::NextEvent);
+  EXPECT_EQ(action_for_key(GLFW_KEY_F10, false), Action::Settings);
 }
 
 TEST(KeyBindings, OtherKeysAndWrongCtrlDoNothing) {
@@ -107,6 +108,7 @@ std::string key_label(int key) {
       {GLFW_KEY_SPACE, "Space"},
       {GLFW_KEY_LEFT_BRACKET, "["},
       {GLFW_KEY_RIGHT_BRACKET, "]"},
+      {GLFW_KEY_F10, "F10"},
   };
   const auto it = labels.find(key);
   return it == labels.end() ? "" : it->second;
