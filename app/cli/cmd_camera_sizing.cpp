@@ -45,7 +45,8 @@ int run(const SizingOptions& opt) {
   }
   std::printf(
       "Predicted: decoding range of a centred, face-on tag (pinhole). The thesis' "
-      "figures are ARToolKit measurements (tag ~8.7 px wide).\n");
+      "figures are ARToolKit measurements (tag ~8.7 px wide). Tracking the robot from close by "
+      "keeps it much farther: nadir-cli experiment-tracking-range.\n");
   if (opt.json_out.empty()) return kExitOk;
   const std::string text = json{{"tag_size_m", opt.tag_size_m},
                                 {"min_px", opt.min_px},

@@ -1,7 +1,14 @@
 // nadir-cli experiment-tracking-offsets / experiment-tracking-range: the
 // thesis' Tables 4.2 and 4.3 reproduced in the synthetic nadir view.
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
 
 #include "app/cli/command_registry.h"
 #include "engine/tracking/camera_sizing.h"
@@ -46,43 +53,85 @@ int run_offsets(const OffsetExperimentOptions& o) {
 
 struct RangeOptions {
   RangeExperimentOptions exp;
-  bool static_only = false;
+  bool static_only = false, vibration_only = false;
   int only_width = 0;
+  double only_hfov_deg = 0;
+  int jobs = 2;  // cells run side by side
 };
 
 int run_range(const RangeOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   std::printf(
-      "Table 4.3: %s tag %.3f m, found in >= %d of %d frames per window (%.0f fps); decoded = "
-      "fresh detection (no decimation), tracked = RobotTracker acquired at %.0f px, then moving "
-      "away %.0f %% per frame; vibration %.2f deg at %.0f Hz, %.0f ms exposure\n",
-      opt.exp.family.c_str(), opt.exp.tag_size_m, opt.exp.min_found_per_window,
-      opt.exp.frames_per_window, opt.exp.camera_fps, opt.exp.start_edge_px,
-      100 * opt.exp.tracked_step, opt.exp.vibration_amplitude_deg, opt.exp.vibration_frequency_hz,
-      opt.exp.exposure_ms);
+      "Table 4.3 in the simulator: the farthest range at which the %.3f m %s tag is found in >= %d "
+      "of %d frames (more than 3 per second at %.0f fps), static (S) and with vibration blur (V: "
+      "%.2f deg at %.0f Hz, %.0f ms exposure), beside the thesis' ARToolKit figures.\n"
+      "  decoded: fresh detections, no decimation, no history\n"
+      "  tracked: the RobotTracker, which has the robot from when it hangs close below the camera "
+      "(tag %.0f px across) and keeps it as it descends and drives off (%.0f %% farther per "
+      "frame)\n",
+      opt.exp.tag_size_m, opt.exp.family.c_str(), opt.exp.min_found_per_window,
+      opt.exp.frames_per_window, opt.exp.camera_fps, opt.exp.vibration_amplitude_deg,
+      opt.exp.vibration_frequency_hz, opt.exp.exposure_ms, opt.exp.start_edge_px,
+      100 * opt.exp.tracked_step);
   std::printf("%-10s %5s %4s | %9s %6s | %9s %6s | %9s | %7s %7s | %8s\n", "resolution", "hfov",
               "vib", "decoded_m", "px", "tracked_m", "px", "thesis_m", "dec/th", "trk/th",
               "trk_ms");
-  int short_cells = 0, cells = 0;
+  struct Job {
+    ThesisSizingCell cell;
+    bool vibration;
+  };
+  std::vector<Job> jobs;
   for (const ThesisSizingCell& c : thesis_table_4_3()) {
     if (opt.only_width && c.width_px != opt.only_width) continue;
-    for (int vib = 0; vib < (opt.static_only ? 1 : 2); ++vib) {
-      auto r = run_range_cell(c.width_px, c.height_px, c.hfov_deg, vib == 1, opt.exp);
-      if (!r) return fail_bad_input(r.error().message);
-      const double thesis = vib ? c.vibration_range_m : c.static_range_m;
-      const std::string res = std::to_string(c.width_px) + "x" + std::to_string(c.height_px);
-      ++cells;
-      if (r->tracked_range_m < thesis) ++short_cells;
-      std::printf("%-10s %5.1f %4s | %9.1f %6.1f | %9.1f %6.1f | %9.0f | %7.2f %7.2f | %8.2f\n",
-                  res.c_str(), c.hfov_deg, vib ? "V" : "S", r->decoded_range_m, r->decoded_edge_px,
-                  r->tracked_range_m, r->tracked_edge_px, thesis, r->decoded_range_m / thesis,
-                  r->tracked_range_m / thesis, r->tracker_mean_latency_ms);
-      std::fflush(stdout);
-    }
+    if (opt.only_hfov_deg > 0 && std::abs(c.hfov_deg - opt.only_hfov_deg) > 0.05) continue;
+    for (int vib = opt.vibration_only ? 1 : 0; vib < (opt.static_only ? 1 : 2); ++vib)
+      jobs.push_back({c, vib == 1});
   }
+  // Cells are independent and seeded: run them side by side, print in order.
+  std::vector<std::optional<Expected<RangeCellResult>>> results(jobs.size());
+  std::mutex mutex;
+  std::condition_variable done;
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (int w = 0; w < std::max(1, opt.jobs); ++w)
+    workers.emplace_back([&] {
+      for (std::size_t i; (i = next++) < jobs.size();) {
+        auto r = run_range_cell(jobs[i].cell.width_px, jobs[i].cell.height_px,
+                                jobs[i].cell.hfov_deg, jobs[i].vibration, opt.exp);
+        std::lock_guard lock(mutex);
+        results[i].emplace(std::move(r));
+        done.notify_all();
+      }
+    });
+  int short_cells = 0, decoded_short = 0, status = kExitOk;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return results[i].has_value(); });
+    const Expected<RangeCellResult>& r = *results[i];
+    if (!r) {
+      status = fail_bad_input(r.error().message);
+      next = jobs.size();  // no new cells
+      break;
+    }
+    const ThesisSizingCell& c = jobs[i].cell;
+    const bool vib = jobs[i].vibration;
+    const double thesis = vib ? c.vibration_range_m : c.static_range_m;
+    const std::string res = std::to_string(c.width_px) + "x" + std::to_string(c.height_px);
+    if (r->tracked_range_m < thesis) ++short_cells;
+    if (r->decoded_range_m < thesis) ++decoded_short;
+    std::printf("%-10s %5.1f %4s | %9.1f %6.1f | %9.1f %6.1f | %9.0f | %7.2f %7.2f | %8.2f\n",
+                res.c_str(), c.hfov_deg, vib ? "V" : "S", r->decoded_range_m, r->decoded_edge_px,
+                r->tracked_range_m, r->tracked_edge_px, thesis, r->decoded_range_m / thesis,
+                r->tracked_range_m / thesis, r->tracker_mean_latency_ms);
+    std::fflush(stdout);
+  }
+  for (std::thread& t : workers) t.join();
+  if (status != kExitOk) return status;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("tracked range short of the thesis in %d of %d cells; %.1f s\n", short_cells, cells,
-              s);
+  std::printf(
+      "short of the thesis: tracked range in %d of %zu cells, decoded range in %d (a tag36h11 "
+      "needs ~10 px to decode; ARToolKit's marker was found at ~8.7 px); %.1f s\n",
+      short_cells, jobs.size(), decoded_short, s);
   return kExitOk;
 }
 
@@ -110,7 +159,15 @@ const RegisterCommand kRegisterRange{
       sub.add_option("--family", o->exp.family, "Tag family")->capture_default_str();
       sub.add_option("--tag-size-m", o->exp.tag_size_m, "Detection edge, m")->capture_default_str();
       sub.add_option("--width", o->only_width, "Only this resolution (image width, px)");
+      sub.add_option("--hfov-deg", o->only_hfov_deg, "Only this field of view (61.7, 45, 30)");
       sub.add_flag("--static-only", o->static_only, "Skip the vibration runs");
+      sub.add_flag("--vibration-only", o->vibration_only, "Skip the static runs");
+      sub.add_option("--start-edge-px", o->exp.start_edge_px,
+                     "Tag edge when the tracker first sees it (lowering starts)")
+          ->capture_default_str();
+      sub.add_option("--exposure-ms", o->exp.exposure_ms, "Exposure under vibration")
+          ->capture_default_str();
+      sub.add_option("--jobs", o->jobs, "Cells computed side by side")->capture_default_str();
       sub.add_option("--tracked-step", o->exp.tracked_step, "Distance growth per frame")
           ->capture_default_str();
       sub.add_option("--vibration-deg", o->exp.vibration_amplitude_deg, "Vibration amplitude")

@@ -1,6 +1,7 @@
 // nadir-cli track: AprilTag detection on an image or a folder of frames, with
 // the robot's range and offset by the area method and the pose method.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -80,12 +81,22 @@ int run(const TrackOptions& opt) {
     auto k = load_camera_intrinsics(opt.intrinsics_path);
     if (!k) return fail_bad_input(k.error().message);
     file_intrinsics = *k;
-  } else {
-    std::fprintf(stderr,
-                 "nadir-cli: no --intrinsics: assuming a pinhole camera, principal point at the "
-                 "image centre, horizontal field of view %.1f deg\n",
-                 opt.hfov_deg);
   }
+  // The table goes to stdout, unless the JSON does.
+  FILE* table = opt.json_out == "-" ? stderr : stdout;
+  std::fprintf(
+      table, "%s tags%s, %.3f m between the detection corners (--tag-size-m)\n", opt.family.c_str(),
+      opt.tag_id >= 0 ? (" with id " + std::to_string(opt.tag_id)).c_str() : "", opt.tag_size_m);
+  if (!file_intrinsics)
+    std::fprintf(table,
+                 "no --intrinsics: assuming a pinhole camera, principal point at the image "
+                 "centre, horizontal field of view %.1f deg (--hfov-deg)\n",
+                 opt.hfov_deg);
+  std::fprintf(table,
+               "per tag: centre (px), edge (px), decision margin; range by the pose method and "
+               "by the area method; offset x (right) / y (down) of the camera axis by the pose "
+               "method\n");
+  int tags_found = 0;
 
   json images = json::array();
   for (const std::string& path : *inputs) {
@@ -111,7 +122,7 @@ int run(const TrackOptions& opt) {
     if (!found) return fail_bad_input(path + ": " + found.error().message);
 
     json detections = json::array();
-    std::string summary;
+    std::string lines;
     for (const TagDetection& d : *found) {
       json dj = {{"id", d.id},
                  {"hamming", d.hamming},
@@ -130,20 +141,27 @@ int run(const TrackOptions& opt) {
                                       {"tilt_deg", pose->tilt_deg},
                                       {"tilt_ambiguous", pose->tilt_ambiguous}}
                                : json{{"error", pose.error().message}};
-      if (detections.size() < 4) {  // the first few on the one-line summary
-        char line[160];
-        std::snprintf(line, sizeof line, " id %d range %.2f m (area method %.2f m)", d.id,
-                      pose ? pose->range_m : -1.0, area ? area->range_m : -1.0);
-        summary += line;
-      } else if (detections.size() == 4) {
-        summary += " ...";
-      }
+      char line[240];
+      if (pose && area)
+        std::snprintf(line, sizeof line,
+                      "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  range %6.2f m "
+                      "(area %6.2f m)  offset %+6.2f %+6.2f m\n",
+                      d.id, d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
+                      pose->range_m, area->range_m, pose->offset_x_m, pose->offset_y_m);
+      else
+        std::snprintf(
+            line, sizeof line,
+            "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  no range: %s\n", d.id,
+            d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
+            (pose ? area.error() : pose.error()).message.c_str());
+      lines += line;
       detections.push_back(std::move(dj));
     }
     const double total_ms = total.elapsed_ms();
-    std::fprintf(stderr, "%s: %zu tag%s%s%s [%.1f ms]\n", path.c_str(), found->size(),
-                 found->size() == 1 ? "" : "s", found->empty() ? "" : ":", summary.c_str(),
-                 detect_ms);
+    tags_found += int(found->size());
+    std::fprintf(table, "%s (%dx%d): %zu tag%s, detection %.1f ms\n%s", path.c_str(), image.cols,
+                 image.rows, found->size(), found->size() == 1 ? "" : "s", detect_ms,
+                 lines.c_str());
     images.push_back({{"path", path},
                       {"width", image.cols},
                       {"height", image.rows},
@@ -151,6 +169,8 @@ int run(const TrackOptions& opt) {
                       {"timings_ms", {{"detect", detect_ms}, {"total", total_ms}}}});
   }
 
+  if (inputs->size() > 1)
+    std::fprintf(table, "%d tags in %zu images\n", tags_found, inputs->size());
   if (opt.json_out.empty()) return kExitOk;
   const CameraIntrinsics& any = file_intrinsics ? *file_intrinsics : CameraIntrinsics{};
   json camera = file_intrinsics

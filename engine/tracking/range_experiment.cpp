@@ -85,7 +85,11 @@ Expected<RangeCellResult> run_range_cell(int width_px, int height_px, double hfo
     if (!detector) return detector.error();
     double t = 0;
     std::uint32_t frame = 0;
-    for (double d = f * o.tag_size_m / 24.0;; d *= 1.0 + o.decoded_step) {
+    // Coarse steps (10 %) to the first failing window, then back to the last
+    // passing distance and on in fine steps (decoded_step) to the limit.
+    const double fine = o.decoded_step, coarse = std::max(fine, 0.10);
+    double step = coarse;
+    for (double d = f * o.tag_size_m / o.start_edge_px;;) {
       int found = 0;
       double edge = 0;
       for (int i = 0; i < o.frames_per_window; ++i, t += 1.0 / o.camera_fps) {
@@ -94,7 +98,7 @@ Expected<RangeCellResult> run_range_cell(int width_px, int height_px, double hfo
         const TagCorners truth = view->project_tag(place, motion.at(t));
         const cv::Point2d c = centre_of(truth);
         edge = std::sqrt(corner_polygon_area_px(truth));
-        const int half = int(2.0 * edge) + 32;
+        const int half = int(edge) + 32;  // the tag, its ring and the sway
         const cv::Rect win(int(c.x) - half, int(c.y) - half, 2 * half, 2 * half);
         const cv::Rect clipped = win & cv::Rect(0, 0, width_px, height_px);
         const cv::Mat patch = view->render(place, tilts, frame++, clipped);
@@ -106,10 +110,16 @@ Expected<RangeCellResult> run_range_cell(int width_px, int height_px, double hfo
             break;
           }
       }
-      if (found < o.min_found_per_window) break;
+      if (found < o.min_found_per_window) {
+        if (step == fine || res.decoded_range_m == 0) break;
+        step = fine;  // refine from the last distance that passed
+        d = res.decoded_range_m * (1.0 + step);
+        continue;
+      }
       res.decoded_range_m = d;
       res.decoded_edge_px = edge;
       if (edge < 2.0) break;
+      d *= 1.0 + step;
     }
   }
 
@@ -123,14 +133,22 @@ Expected<RangeCellResult> run_range_cell(int width_px, int height_px, double hfo
     double d = f * o.tag_size_m / o.start_edge_px, t = 0;
     std::uint32_t frame = 0;
     bool acquired = false;
+    // Only the pixels the tracker will read are drawn (the rest of the
+    // buffer is never looked at).
+    cv::Mat image(height_px, width_px, CV_8UC1, cv::Scalar(0));
     for (int window = 0; window < 10000; ++window) {
       int found = 0;
       double far_m = 0, far_edge = 0;
       for (int i = 0; i < o.frames_per_window; ++i, t += 1.0 / o.camera_fps) {
+        if (acquired && found + (o.frames_per_window - i) < o.min_found_per_window)
+          break;  // this window can no longer pass
         const TagPlacement place = placement(d, t);
         const TagCorners truth = view->project_tag(place, motion.at(t));
         const double edge = std::sqrt(corner_polygon_area_px(truth));
-        const cv::Mat image = view->render(place, motion.exposure(t), frame++);
+        const cv::Rect region = tracker->next_search_px(t, image.size());
+        if (region.area() > 0)
+          view->render(place, motion.exposure(t), frame, region).copyTo(image(region));
+        ++frame;
         auto r = tracker->track(image, t);
         if (!r) return r.error();
         ++res.tracked_frames;

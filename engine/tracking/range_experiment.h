@@ -16,19 +16,25 @@ struct RangeExperimentOptions {
   double camera_fps = 15.0;      // the thesis' camera
   int frames_per_window = 15;    // one second
   int min_found_per_window = 4;  // "found in more than 3 frames per second"
-  // Decoded range: distances grow by this fraction per step, one window each.
+  // Both sweeps start with the tag's detection edge at start_edge_px: the
+  // robot still close below the UAV (120 px: 1.4 m below a 640x480 61.7 deg
+  // camera, 5.4 m below a 2300x1725 30 deg one).
+  double start_edge_px = 120.0;
+  // Decoded range: the distance grows by this fraction per window of fresh
+  // detections.
   double decoded_step = 0.03;
-  // Tracked range: the robot is acquired with an edge of start_edge_px and
-  // the distance then grows by this fraction per frame (lowered, then driving off).
+  // Tracked range: the distance grows by this fraction per frame once the
+  // tracker has the robot (lowered, then driving off).
   double tracked_step = 0.01;
-  double start_edge_px = 40.0;
   // The UAV's hover sway (roll/pitch) and, when vibrating, airframe
-  // vibration over the exposure (the simulator's defaults: 0.3 deg at 35 Hz,
-  // 10 ms, 5 sub-frames).
+  // vibration over the exposure: the simulator's defaults (engine/sim:
+  // 0.3 deg at 35 Hz, 5 ms exposure), the path sampled densely (a smooth
+  // smear, not ghost copies). That is ~90 deg/s at its peak, a blur of up
+  // to 8 mrad: 4 px at 640 px and 61.7 deg, 34 px at 2300 px and 30 deg.
   double sway_amplitude_deg = 1.0, sway_period_s = 4.0;
   double vibration_amplitude_deg = 0.3, vibration_frequency_hz = 35.0;
-  double exposure_ms = 10.0;
-  int blur_samples = 5;
+  double exposure_ms = 5.0;
+  int blur_samples = 33;
   double noise_sigma = 2.0;
   std::uint64_t seed = 7;
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
@@ -24,8 +25,7 @@ ReconnectingSource::ReconnectingSource(std::string name, Factory open, BackoffPa
       open_(std::move(open)),
       params_(backoff),
       clock_(std::move(clock)),
-      sleep_(std::move(sleep)),
-      backoff_s_(backoff.initial_s) {
+      sleep_(std::move(sleep)) {
   if (!clock_)
     clock_ = [] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -35,29 +35,37 @@ ReconnectingSource::ReconnectingSource(std::string name, Factory open, BackoffPa
     sleep_ = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
 }
 
+double ReconnectingSource::schedule_next_attempt(double now_s) {
+  const double wait =
+      std::min(params_.max_s, params_.initial_s * std::pow(params_.factor, failures_));
+  ++failures_;
+  scheduled_wait_s_ = wait;
+  next_attempt_s_ = now_s + wait;
+  return wait;
+}
+
 Expected<Frame> ReconnectingSource::next_frame(double timeout_s) {
+  const char* state = ever_connected_ ? ": camera lost: " : ": cannot open: ";
   if (!source_) {
     double now = clock_();
     const double wait = next_attempt_s_ - now;
     if (wait > timeout_s)
-      return Error{name_ + ": camera lost: " + last_error_ + "; next attempt in " + seconds(wait)};
+      return Error{name_ + state + last_error_ + "; next attempt in " + seconds(wait)};
     if (wait > 0) {
       sleep_(wait);
       now = clock_();
     }
+    ++attempts_;
     auto opened = open_();
     if (!opened) {
       last_error_ = opened.error().message;
-      next_attempt_s_ = now + backoff_s_;
-      const double waited = backoff_s_;
-      backoff_s_ = std::min(params_.max_s, backoff_s_ * params_.factor);
-      return Error{name_ + ": camera lost: " + last_error_ + "; next attempt in " +
-                   seconds(waited)};
+      const double next = schedule_next_attempt(now);
+      return Error{name_ + state + last_error_ + "; next attempt in " + seconds(next)};
     }
     source_ = std::move(opened).value();
     if (ever_connected_) ++reconnections_;
     ever_connected_ = true;
-    backoff_s_ = params_.initial_s;
+    failures_ = 0;
     sequence_base_ = next_sequence_;
   }
   auto frame = source_->next_frame(timeout_s);
@@ -65,9 +73,9 @@ Expected<Frame> ReconnectingSource::next_frame(double timeout_s) {
     if (!source_->alive()) {
       last_error_ = frame.error().message;
       source_.reset();
-      next_attempt_s_ = clock_() + backoff_s_;
-      return Error{name_ + ": camera lost: " + last_error_ + "; reconnecting in " +
-                   seconds(backoff_s_)};
+      failures_ = 0;
+      const double next = schedule_next_attempt(clock_());
+      return Error{name_ + ": camera lost: " + last_error_ + "; reconnecting in " + seconds(next)};
     }
     return frame;  // a timeout or a damaged frame: the camera is still there
   }

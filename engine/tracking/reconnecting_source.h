@@ -10,9 +10,12 @@
 
 namespace nadir {
 
+// Waits before the attempts after a loss (or a failed first open):
+// initial_s, initial_s * factor, initial_s * factor^2, ... capped at max_s;
+// back to initial_s once a camera delivered a frame again.
 struct BackoffParams {
-  double initial_s = 0.5;  // first wait after a loss or a failed attempt
-  double factor = 2.0;     // each further failure multiplies the wait
+  double initial_s = 0.5;
+  double factor = 2.0;
   double max_s = 8.0;
 };
 
@@ -29,15 +32,18 @@ class ReconnectingSource : public FrameSource {
 
   // Opens on first use. While disconnected, waits for the next attempt if
   // it falls within timeout_s, else returns at once with
-  // "NAME: camera lost: <cause>; next attempt in X s". Sequence numbers stay
-  // increasing across reconnections.
+  // "NAME: camera lost: <cause>; next attempt in X s" ("NAME: cannot open:
+  // ..." before the first success). Sequence numbers stay increasing across
+  // reconnections. A timeout of a live camera is passed through unchanged.
   Expected<Frame> next_frame(double timeout_s) override;
   bool alive() const override { return true; }
   std::string name() const override { return name_; }
 
   bool connected() const { return source_ != nullptr; }
   int reconnections() const { return reconnections_; }
-  double current_backoff_s() const { return backoff_s_; }
+  int attempts() const { return attempts_; }  // calls of the factory
+  // The wait scheduled before the next attempt (0 while connected).
+  double current_backoff_s() const { return source_ ? 0.0 : scheduled_wait_s_; }
 
  private:
   std::string name_;
@@ -46,9 +52,12 @@ class ReconnectingSource : public FrameSource {
   Clock clock_;
   Sleep sleep_;
   std::unique_ptr<FrameSource> source_;
+  double schedule_next_attempt(double now_s);  // returns the wait
+
   bool ever_connected_ = false;
-  int reconnections_ = 0;
-  double backoff_s_;
+  int reconnections_ = 0, attempts_ = 0;
+  int failures_ = 0;  // consecutive, since the loss
+  double scheduled_wait_s_ = 0.0;
   double next_attempt_s_ = -1e300;
   std::string last_error_;
   std::uint64_t sequence_base_ = 0, next_sequence_ = 0;

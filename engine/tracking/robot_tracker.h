@@ -21,18 +21,32 @@ struct RobotTrackerParams {
   // search from the next frame on. Predicted until then.
   double lost_after_s = 1.0;
   // Region of interest: roi_scale x the predicted edge, plus the predicted
-  // motion, at least min_roi_px; doubled per frame without a find.
+  // motion, plus 3x the rms of recent prediction misses of decodes (the
+  // camera's shake), at least min_roi_px. The appearance is searched there;
+  // decoding (which checks the id) in a region doubled per frame without a
+  // find.
   double roi_scale = 3.0;
   int min_roi_px = 64;
   // Beyond decoding range: keep the tag by its appearance once decoded.
   bool track_appearance = true;
   // Verification against the last decoded appearance: the correlation must
   // reach this and the edge may change by at most max_edge_change (relative)
-  // from the prediction per frame.
-  double min_correlation = 0.6;
+  // from the prediction per frame. Matches are weighed by their distance
+  // from the prediction (a lookalike farther out must correlate better), so
+  // the threshold can sit low enough for vibration blur (0.55; 0.6 lost
+  // blurred tags of ~15 px in the Table 4.3 experiment).
+  double min_correlation = 0.55;
   double max_edge_change = 0.25;
   // Under this edge the appearance no longer tells the tag from clutter.
   double min_tracked_edge_px = 3.0;
+  // Thin dark occluders -- a cable or the tether across the tag -- join its
+  // black border to the dark ground and the detector loses the quad. A
+  // search that decodes nothing is repeated on a grey closing of the region
+  // (a disk, OpenCV morphology), which removes dark lines narrower than
+  // occluder_cell_fraction x the tag's cell and keeps the cells themselves
+  // (0.85 decoded 47 of 48 simulated frames with a cable across the tag,
+  // none decoded without). 0 turns the retry off.
+  double occluder_cell_fraction = 0.85;
 };
 
 enum class TrackState {
@@ -53,12 +67,13 @@ struct TrackResult {
   // Decoded: min(1, decision margin / 60); tracked: the correlation;
   // predicted: the last confidence fading to 0 at lost_after_s; lost: 0.
   double confidence = 0.0;
-  double decision_margin = 0.0;  // decoded only
-  double correlation = 0.0;      // tracked only
-  bool full_frame = false;       // searched the whole frame
-  cv::Rect search_px;            // where it searched
-  double since_decoded_s = 0.0;  // time since the last decode (0 when decoded now)
-  double latency_ms = 0.0;       // processing time of this frame (wall clock)
+  double decision_margin = 0.0;   // decoded only
+  double correlation = 0.0;       // tracked only
+  bool full_frame = false;        // searched the whole frame
+  bool occluder_removed = false;  // decoded only after removing thin dark lines
+  cv::Rect search_px;             // where it searched
+  double since_decoded_s = 0.0;   // time since the last decode (0 when decoded now)
+  double latency_ms = 0.0;        // processing time of this frame (wall clock)
   bool has_position() const { return state != TrackState::kLost; }
   bool seen() const { return state == TrackState::kDecoded || state == TrackState::kTracked; }
 };
@@ -66,6 +81,7 @@ struct TrackResult {
 // Over the frames since the tracker was created or reset_stats().
 struct TrackerStats {
   int frames = 0, decoded = 0, tracked = 0, predicted = 0, lost = 0;
+  int occluded_decodes = 0;      // decoded after removing an occluder (counted in decoded)
   double fps = 0.0;              // 1000 / mean latency: frames per second of processing
   double mean_latency_ms = 0.0;  // per frame
   double max_latency_ms = 0.0;
@@ -88,6 +104,19 @@ class RobotTracker {
   // timestamp; only differences matter, they must not decrease). Error for
   // a bad image or a detector failure.
   Expected<TrackResult> track(const cv::Mat& image, double time_s);
+
+  // The pixels a frame taken at time_s will be read in: the region of
+  // interest around the prediction with a margin for the tag's ring (empty
+  // when the prediction has left the frame), or the whole frame when there
+  // is no track (or it is about to be declared lost). Pixels outside it are
+  // not read -- a simulator may draw only this region.
+  cv::Rect next_search_px(double time_s, cv::Size frame_size) const;
+
+  // The tag's expected edge (px) while there is no track, e.g. from the
+  // altitude or the tether length: sizes the occlusion retry of full-frame
+  // searches. 0 (the default): unknown, the retry cycles through cells of
+  // 4 to 32 px (steps of sqrt(2)) over successive frames.
+  void set_expected_edge_px(double edge_px);
 
   // Forget the track (the next frame is a full-frame search).
   void reset();

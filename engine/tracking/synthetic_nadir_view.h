@@ -43,20 +43,24 @@ class SyntheticNadirView {
   // Corners of the tag (library order, TagDetection's frame) for a tilt.
   TagCorners project_tag(const TagPlacement& tag, const CameraTilt& tilt) const;
 
-  // A CV_8UC1 frame, or only `region` of it (empty = whole frame): the
-  // average over the sub-frame tilts (one = no motion blur), optics blur and
-  // fresh noise seeded by frame_index. The ground does not move.
+  // A CV_8UC1 frame, or only `region` of it (empty = whole frame): the robot
+  // drawn at the middle sub-frame tilt and smeared along the path its centre
+  // takes over all of them (one tilt = no motion blur; tilts of a fraction
+  // of a degree move its image as a whole, so any number of sub-frames
+  // costs the same), optics blur and fresh noise seeded by frame_index. The
+  // ground does not move.
   cv::Mat render(const TagPlacement& tag, const std::vector<CameraTilt>& subframes,
                  std::uint32_t frame_index, cv::Rect region = {}) const;
 
   const SyntheticNadirScene& scene() const { return scene_; }
 
  private:
-  SyntheticNadirView(SyntheticNadirScene scene, cv::Mat ground);
+  SyntheticNadirView(SyntheticNadirScene scene, cv::Mat ground, double outer_ratio);
   std::vector<cv::Point2d> project_square(const TagPlacement& tag, const CameraTilt& tilt,
                                           double edge_m) const;
   SyntheticNadirScene scene_;
-  cv::Mat ground_;  // CV_8UC1, the whole frame
+  cv::Mat ground_;      // CV_8UC1, the whole frame
+  double outer_ratio_;  // printed tag edge / detection edge
 };
 
 }  // namespace nadir

@@ -47,7 +47,12 @@ struct ScaleMatch {
   bool ok = false;
   double corr = -2.0;
   cv::Point2d center_px;
+  double score = -1e9;  // corr less the prior's penalty
 };
+
+// Correlation given up per (distance / prior_sigma)^2 from the prediction:
+// 0.02 at one sigma, 0.18 at three, 0.5 at five.
+constexpr double kPriorWeight = 0.02;
 
 // The dark square around `center`: outer contour of Otsu's dark region,
 // simplified to 4 vertices, in the library's corner order nearest `expected`.
@@ -165,9 +170,32 @@ AppearanceMatch find_appearance(const cv::Mat& image, const TagAppearance& app,
     cv::resize(app.patch, templ, cv::Size(tw, th), 0, 0,
                tw < app.patch.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
     cv::matchTemplate(grey, templ, result, cv::TM_CCOEFF_NORMED);
-    double max_v = 0;
+    const double tsx = double(tw) / app.patch.cols, tsy = double(th) / app.patch.rows;
+    // Result pixel (x, y) puts the tag centre at window + ((x, y) + c) / s.
+    const cv::Point2d c_in_templ(app.center_in_patch.x * tsx, app.center_in_patch.y * tsy);
+    double max_v = 0, penalty = 0;
     cv::Point loc;
-    cv::minMaxLoc(result, nullptr, &max_v, nullptr, &loc);
+    if (search.prior_sigma_px > 0) {
+      // Where the prediction is trusted: a lookalike several sigma away
+      // must correlate much better than the tag near the prediction.
+      cv::Mat score(result.size(), CV_32FC1);
+      const double k = kPriorWeight / (search.prior_sigma_px * search.prior_sigma_px);
+      for (int y = 0; y < result.rows; ++y) {
+        const float* r = result.ptr<float>(y);
+        float* o = score.ptr<float>(y);
+        const double dy = window.y + (y + c_in_templ.y) / sy - search.predicted_center_px.y;
+        for (int x = 0; x < result.cols; ++x) {
+          const double dx = window.x + (x + c_in_templ.x) / sx - search.predicted_center_px.x;
+          o[x] = float(r[x] - k * (dx * dx + dy * dy));
+        }
+      }
+      double best_score = 0;
+      cv::minMaxLoc(score, nullptr, &best_score, nullptr, &loc);
+      max_v = result.at<float>(loc);
+      penalty = max_v - best_score;
+    } else {
+      cv::minMaxLoc(result, nullptr, &max_v, nullptr, &loc);
+    }
     if (!std::isfinite(max_v)) continue;
     cv::Point2d sub(loc.x, loc.y);
     if (loc.x > 0 && loc.x + 1 < result.cols)
@@ -176,14 +204,13 @@ AppearanceMatch find_appearance(const cv::Mat& image, const TagAppearance& app,
     if (loc.y > 0 && loc.y + 1 < result.rows)
       sub.y += parabola_peak(result.at<float>(loc.y - 1, loc.x), float(max_v),
                              result.at<float>(loc.y + 1, loc.x));
-    const double tsx = double(tw) / app.patch.cols, tsy = double(th) / app.patch.rows;
-    const cv::Point2d c_level(sub.x + app.center_in_patch.x * tsx,
-                              sub.y + app.center_in_patch.y * tsy);
-    matches[i] = {true, max_v, cv::Point2d(window.x + c_level.x / sx, window.y + c_level.y / sy)};
+    const cv::Point2d c_level(sub.x + c_in_templ.x, sub.y + c_in_templ.y);
+    matches[i] = {true, max_v, cv::Point2d(window.x + c_level.x / sx, window.y + c_level.y / sy),
+                  max_v - penalty};
   }
   int best = -1;
   for (int i = 0; i < 3; ++i)
-    if (matches[i].ok && (best < 0 || matches[i].corr > matches[best].corr)) best = i;
+    if (matches[i].ok && (best < 0 || matches[i].score > matches[best].score)) best = i;
   if (best < 0) return m;
   double scale = scales[best];
   if (best == 1 && matches[0].ok && matches[2].ok)

@@ -27,6 +27,11 @@ struct AppearanceSearch {
   cv::Point2d predicted_center_px;
   double predicted_edge_px = 0.0;
   cv::Rect window_px;  // where to look (clipped to the image)
+  // How far from predicted_center_px the tag may plausibly be (px, one
+  // sigma): matches farther out must correlate better to win (0.02 of
+  // correlation per sigma squared). 0: every position in the window counts
+  // the same.
+  double prior_sigma_px = 0.0;
   // The dark-square quad fit (Otsu threshold, outer contour, 4-vertex
   // polygon) refines centre, corners and size when the tag spans at least this.
   double min_quad_edge_px = 8.0;
@@ -44,8 +49,9 @@ struct AppearanceMatch {
 
 // Normalised correlation (cv::matchTemplate, TM_CCOEFF_NORMED) of the
 // appearance scaled to 0.92, 1 and 1.08 of the predicted edge, on the
-// pyramid level where the tag spans <= 24 px; sub-pixel peak and scale by
-// parabola fits. found = false when the window cannot hold the template.
+// pyramid level where the tag spans <= 24 px, the best position weighed by
+// the prior; sub-pixel peak and scale by parabola fits. `correlation` is the
+// raw one at the chosen position. found = false when the window cannot hold the template.
 // Rotation is not searched: the appearance keeps its decoded orientation.
 AppearanceMatch find_appearance(const cv::Mat& image, const TagAppearance& appearance,
                                 const AppearanceSearch& search);

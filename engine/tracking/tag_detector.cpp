@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/tracking/apriltag_family_handle.h"
@@ -18,9 +19,18 @@ struct TagDetector::Impl {
   detail::FamilyHandle family;
   apriltag_detector_t* detector = nullptr;
   cv::Mat grey;  // conversion buffer, reused between frames
+  // With a tag_id the family's code table is swapped for this one code
+  // (the library's own table is put back before the family is destroyed).
+  std::uint64_t single_code = 0;
+  std::uint64_t* library_codes = nullptr;
+  std::uint32_t library_ncodes = 0;
 
   ~Impl() {
     if (detector) apriltag_detector_destroy(detector);
+    if (library_codes) {
+      family->codes = library_codes;
+      family->ncodes = library_ncodes;
+    }
   }
 };
 
@@ -40,7 +50,7 @@ TagDetectorParams TagDetectorParams::library_defaults(std::string family_name) {
   p.refine_edges = true;
   p.decode_sharpening = 0.25;
   p.threads = 1;
-  p.max_hamming = 2;
+  p.max_hamming = 2;  // the library decodes every id of the family
   return p;
 }
 
@@ -67,9 +77,17 @@ Expected<TagDetector> TagDetector::create(const TagDetectorParams& params) {
   auto impl = std::make_unique<Impl>();
   impl->params = params;
   impl->family = std::move(*family);
+  apriltag_family_t* f = impl->family.get();
+  if (params.tag_id >= 0) {
+    impl->single_code = f->codes[params.tag_id];
+    impl->library_codes = f->codes;
+    impl->library_ncodes = f->ncodes;
+    f->codes = &impl->single_code;
+    f->ncodes = 1;
+  }
   impl->detector = apriltag_detector_create();
   if (!impl->detector) return Error{"tag detector: the AprilTag library could not create one"};
-  apriltag_detector_add_family_bits(impl->detector, impl->family.get(), params.max_hamming);
+  apriltag_detector_add_family_bits(impl->detector, f, params.max_hamming);
   impl->detector->quad_decimate = params.quad_decimate;
   impl->detector->quad_sigma = params.quad_sigma;
   impl->detector->refine_edges = params.refine_edges;
@@ -123,10 +141,10 @@ Expected<std::vector<TagDetection>> TagDetector::detect(const cv::Mat& image, co
   for (int i = 0; i < zarray_size(found); ++i) {
     apriltag_detection_t* det = nullptr;
     zarray_get(found, i, &det);
-    if (impl_->params.tag_id >= 0 && det->id != impl_->params.tag_id) continue;
     if (det->decision_margin < impl_->params.min_decision_margin) continue;
     TagDetection d;
-    d.id = det->id;
+    // With a tag_id the family holds that one code, reported as index 0.
+    d.id = impl_->params.tag_id >= 0 ? impl_->params.tag_id : det->id;
     d.hamming = det->hamming;
     d.decision_margin = det->decision_margin;
     d.center_px = {det->c[0] + dx, det->c[1] + dy};

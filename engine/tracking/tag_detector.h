@@ -43,7 +43,11 @@ struct TagDetectorParams {
   // Worker threads of the detector (>= 1).
   int threads = 2;
   // Bits the decoder may correct (0..3). More finds damaged tags but raises
-  // false positives and memory (3 is very large for big families).
+  // false positives and memory (3 is very large for big families). With a
+  // tag_id the detector decodes against that one code only: a quad can then
+  // be that tag or nothing (a random quad passes with probability
+  // 4 x 667 / 2^36 = 4e-8 at 2 bits of 36), and the decode table is built
+  // in milliseconds instead of ~0.2 s.
   int max_hamming = 2;
   // Detections whose decision margin (grey levels) is below this are dropped.
   double min_decision_margin = 0.0;

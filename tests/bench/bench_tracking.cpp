@@ -1,83 +1,179 @@
-// Tag detection speed on synthetic frames with one tag: Nadir's defaults and
-// an ROI around the tag, against the AprilTag library's defaults, same frames,
-// same run. The fps counters give the ratios (see the tracking report).
+// Tag detection speed on the same synthetic frames (one moving, turning tag
+// on a textured ground) at 640x480, 1280x720 and 1920x1080: the AprilTag
+// library's defaults, Nadir's detector defaults over the whole frame, and
+// the RobotTracker (region of interest around the predicted position) --
+// all in one run, with the ratios printed at the end.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
+#include "engine/tracking/robot_tracker.h"
 #include "engine/tracking/tag_detector.h"
 #include "tests/tracking/synthetic_tag_frame.h"
 
 namespace nadir {
 namespace {
 
-struct Frame {
-  cv::Mat grey;
-  cv::Rect roi;  // around the tag, as temporal tracking would predict it
+constexpr int kTagId = 4;
+constexpr int kFrames = 30;  // played forwards then backwards: continuous motion
+constexpr double kFps = 30.0;
+
+struct Sequence {
+  std::vector<cv::Mat> grey;
+  std::vector<cv::Point2d> centre;
 };
 
-const Frame& frame_for(int width, int height) {
-  static std::map<int, Frame> frames;
-  auto it = frames.find(width);
-  if (it != frames.end()) return it->second;
-  // A 0.305 m tag a few metres below: ~60 px across at any resolution here,
-  // off centre and rotated.
+// The robot's 0.305 m tag a few metres below: 60 px at 1280 px wide (plus
+// 20), crossing a fifth of the frame and turning 30 deg over the sequence.
+const Sequence& sequence_for(int width, int height) {
+  static std::map<int, Sequence> cache;
+  auto it = cache.find(width);
+  if (it != cache.end()) return it->second;
+  Sequence s;
   const double edge_px = 60.0 * width / 1280.0 + 20.0;
-  const cv::Point2d centre(width * 0.62, height * 0.41);
-  const TagCorners c = testing::square_tag_corners(centre, edge_px, 23.0);
-  Frame f;
-  f.grey = testing::tag_frame({width, height}, "tag36h11", 4, c, {}, 99);
-  const int half = static_cast<int>(edge_px * 1.5);
-  f.roi = cv::Rect(int(centre.x) - half, int(centre.y) - half, 2 * half, 2 * half);
-  return frames.emplace(width, f).first->second;
+  for (int k = 0; k < kFrames; ++k) {
+    const double u = double(k) / (kFrames - 1);
+    const cv::Point2d centre(width * (0.45 + 0.2 * u), height * (0.40 + 0.1 * std::sin(3 * u)));
+    const TagCorners c = testing::square_tag_corners(centre, edge_px, 23.0 + 30.0 * u);
+    s.grey.push_back(testing::tag_frame({width, height}, "tag36h11", kTagId, c, {}, 99 + k));
+    s.centre.push_back(centre);
+  }
+  return cache.emplace(width, std::move(s)).first->second;
 }
 
-void run(benchmark::State& state, const TagDetectorParams& params, bool use_roi) {
-  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  const Frame& f = frame_for(w, h);
+int frame_at(std::int64_t i) {  // 0, 1, ..., 29, 28, ..., 1, 0, 1, ...
+  const int period = 2 * (kFrames - 1);
+  const int k = int(i % period);
+  return k < kFrames ? k : period - k;
+}
+
+void set_counters(benchmark::State& state, int found, std::int64_t frames) {
+  state.counters["found_pct"] = frames ? 100.0 * found / double(frames) : 0.0;
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  if (found < frames) state.SkipWithError("the tag was missed in some frames");
+}
+
+void detect_full_frames(benchmark::State& state, const TagDetectorParams& params) {
+  const Sequence& s = sequence_for(int(state.range(0)), int(state.range(1)));
   auto detector = TagDetector::create(params);
   if (!detector) {
     state.SkipWithError(detector.error().message.c_str());
     return;
   }
+  std::int64_t i = 0;
   int found = 0;
   for (auto _ : state) {
-    auto result = use_roi ? detector->detect(f.grey, f.roi) : detector->detect(f.grey);
-    found = result.ok() ? static_cast<int>(result->size()) : -1;
-    benchmark::DoNotOptimize(found);
+    auto result = detector->detect(s.grey[frame_at(i++)]);
+    if (result.ok())
+      for (const TagDetection& d : *result) found += d.id == kTagId;
+    benchmark::DoNotOptimize(result);
   }
-  if (found != 1) state.SkipWithError("tag not found");
-  state.counters["found"] = found;
-  state.counters["fps"] =
-      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  set_counters(state, found, i);
 }
 
+// The baseline: apriltag_detector_create()'s settings (decimation 2,
+// refine_edges, one thread), every id of the family.
 void BM_LibraryDefaults(benchmark::State& s) {
-  run(s, TagDetectorParams::library_defaults("tag36h11"), false);
+  detect_full_frames(s, TagDetectorParams::library_defaults("tag36h11"));
 }
-void BM_NadirDefaults(benchmark::State& s) { run(s, TagDetectorParams{}, false); }
-void BM_NadirRoi(benchmark::State& s) {
-  // In the ROI the tag is decoded at full resolution (no decimation needed).
+
+// Nadir's detector defaults on the whole frame (a full-frame search, as
+// after a loss): the robot's id, two threads.
+void BM_NadirDefaults(benchmark::State& s) {
   TagDetectorParams p;
-  p.quad_decimate = 1.0f;
-  p.threads = 1;
-  run(s, p, true);
+  p.tag_id = kTagId;
+  detect_full_frames(s, p);
 }
-void BM_NadirRoiDecimated(benchmark::State& s) { run(s, TagDetectorParams{}, true); }
+
+// Tracking: the RobotTracker over the moving sequence; after the first
+// frame it searches a region of interest around the predicted position.
+void BM_NadirTracking(benchmark::State& state) {
+  const Sequence& s = sequence_for(int(state.range(0)), int(state.range(1)));
+  RobotTrackerParams p;
+  p.detector.tag_id = kTagId;
+  auto tracker = RobotTracker::create(p);
+  if (!tracker) {
+    state.SkipWithError(tracker.error().message.c_str());
+    return;
+  }
+  std::int64_t i = 0;
+  int found = 0, full_frame = 0;
+  for (auto _ : state) {
+    const int k = frame_at(i);
+    auto r = tracker->track(s.grey[k], double(i++) / kFps);
+    if (r.ok() && r->state == TrackState::kDecoded &&
+        std::hypot(r->center_px.x - s.centre[k].x, r->center_px.y - s.centre[k].y) < 2)
+      ++found;
+    if (r.ok()) full_frame += r->full_frame;
+    benchmark::DoNotOptimize(r);
+  }
+  set_counters(state, found, i);
+  state.counters["full_frame"] = full_frame;  // searches of the whole frame (the first one)
+}
 
 #define NADIR_SIZES                   \
   ->Args({640, 480})                  \
       ->Args({1280, 720})             \
       ->Args({1920, 1080})            \
       ->Unit(benchmark::kMillisecond) \
-      ->UseRealTime()
+      ->UseRealTime()                 \
+      ->MinTime(1.0)
 BENCHMARK(BM_LibraryDefaults) NADIR_SIZES;
 BENCHMARK(BM_NadirDefaults) NADIR_SIZES;
-BENCHMARK(BM_NadirRoi) NADIR_SIZES;
-BENCHMARK(BM_NadirRoiDecimated) NADIR_SIZES;
+BENCHMARK(BM_NadirTracking) NADIR_SIZES;
+
+// Frames per second of each benchmark and size, then the ratios against the
+// library's defaults measured in this run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred || run.iterations == 0) continue;
+      const std::string name = run.benchmark_name();  // "BM_X/1280/720/min_time:1.000/real_time"
+      const auto slash = name.find('/');
+      const std::string bench = name.substr(0, slash);
+      const std::string size =
+          name.substr(slash + 1, name.find('/', name.find('/', slash + 1) + 1) - slash - 1);
+      const double seconds_per_frame =
+          run.real_accumulated_time / double(run.iterations);  // seconds
+      fps_[size][bench] = 1.0 / seconds_per_frame;
+      if (std::find(sizes_.begin(), sizes_.end(), size) == sizes_.end()) sizes_.push_back(size);
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("\nframes per second (same frames, same run) and ratios to the library defaults\n");
+    std::printf("%-10s %10s %10s %10s %14s %14s\n", "size", "library", "nadir", "tracking",
+                "nadir/library", "track/library");
+    for (const std::string& size : sizes_) {
+      auto& f = fps_[size];
+      const double lib = f["BM_LibraryDefaults"], nad = f["BM_NadirDefaults"],
+                   trk = f["BM_NadirTracking"];
+      std::printf("%-10s %10.1f %10.1f %10.1f %14.2f %14.2f\n", size.c_str(), lib, nad, trk,
+                  lib > 0 ? nad / lib : 0.0, lib > 0 ? trk / lib : 0.0);
+    }
+    std::printf("targets: tracking >= 60 fps at 1280x720 and >= 2x the library defaults\n");
+  }
+
+ private:
+  std::vector<std::string> sizes_;
+  std::map<std::string, std::map<std::string, double>> fps_;
+};
 
 }  // namespace
 }  // namespace nadir
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  nadir::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
