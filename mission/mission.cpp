@@ -503,6 +503,9 @@ void Mission::collect_track() {
   }
   if (!obs->frame_bgr.empty()) model_.nadir_frame = obs->frame_bgr;
   record_track_sample(*obs);
+  // Keep the robot under the UAV. The command is relative, deadbanded and
+  // rate-limited by the tracker, and winds down to zero when the tag is lost.
+  devices_.vehicle->command_centering(obs->command_north_m, obs->command_east_m);
 }
 
 void Mission::record_track_sample(const TrackObservation& obs) {
@@ -514,6 +517,8 @@ void Mission::record_track_sample(const TrackObservation& obs) {
   s.offset_y_m = obs.offset_y_m;
   s.north_m = obs.north_m;
   s.east_m = obs.east_m;
+  s.command_north_m = obs.command_north_m;
+  s.command_east_m = obs.command_east_m;
   if (obs.detected) {
     last_detection_s_ = s.t_s;
     track_lost_ = false;
