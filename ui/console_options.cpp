@@ -18,6 +18,11 @@ std::optional<ConsoleOptions> parse_console_options(int argc, const char* const*
                  "Mission archive (SQLite); default $XDG_DATA_HOME/nadir/missions.db");
   app.add_option("--operator", o.operator_name, "Operator name stored with every decision")
       ->capture_default_str();
+  app.add_option("--nadir-camera", o.nadir_camera,
+                 "Track with this camera: /dev/videoN (V4L2) or a folder of frames");
+  app.add_option("--nadir-hfov-deg", o.nadir_hfov_deg, "Its horizontal field of view")
+      ->check(CLI::Range(5.0, 170.0))
+      ->capture_default_str();
   app.add_option("--replay", o.replay_db,
                  "Supervisor mode: open this archive's mission list and replay a mission")
       ->check(CLI::ExistingFile);

@@ -13,6 +13,10 @@ struct ConsoleOptions {
   std::uint64_t seed = 1;
   std::string db_path;  // empty: default_archive_path()
   std::string operator_name = "operator";
+  // A real nadir camera ("/dev/videoN") or a folder of frames for the Track
+  // step; the rest of the mission stays simulated (there is no vehicle link).
+  std::string nadir_camera;
+  double nadir_hfov_deg = 60;
   std::string replay_db;             // supervisor mode: the archive to replay
   std::int64_t replay_mission = -1;  // open this mission at once (-1: the list first)
   double replay_at_s = 0;            // where its replay starts

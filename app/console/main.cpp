@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "db/sqlite_mission_store.h"
+#include "mission/camera/camera_track_source.h"
 #include "mission/clock.h"
 #include "mission/mission.h"
 #include "mission/sim/sim_devices.h"
@@ -174,7 +175,20 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   SteadyClock clock;
   MissionConfig config;
   config.operator_name = options.operator_name;
-  auto mission = std::make_unique<Mission>((*sim)->devices(), **store, clock, config,
+  MissionDevices devices = (*sim)->devices();
+  std::unique_ptr<TrackSource> camera;
+  if (!options.nadir_camera.empty()) {
+    CameraTrackOptions camera_options;
+    camera_options.hfov_deg = options.nadir_hfov_deg;
+    auto opened = open_nadir_camera(options.nadir_camera, camera_options);
+    if (!opened) {
+      std::fprintf(stderr, "nadir: %s\n", opened.error().message.c_str());
+      return 2;
+    }
+    camera = std::move(*opened);
+    devices.tracker = camera.get();
+  }
+  auto mission = std::make_unique<Mission>(devices, **store, clock, config,
                                            /*synchronous_work=*/false);
   const MissionInfo info = sim_mission_info("console", options.scene, options.seed, config, **sim);
   if (Status s = mission->open(info); !s) {
@@ -183,11 +197,11 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   }
   std::fprintf(stderr, "nadir: recording mission %lld in %s\n",
                static_cast<long long>(mission->mission_id()), archive.c_str());
-  SimDevices* devices = sim->get();
+  SimDevices* sim_world = sim->get();
   auto console = std::make_unique<ui::Console>(
       *mission, ui::ConsoleSetup{archive,
-                                 [devices](double forward_m_s, double turn_deg_s) {
-                                   devices->drive_robot(forward_m_s, turn_deg_s);
+                                 [sim_world](double forward_m_s, double turn_deg_s) {
+                                   sim_world->drive_robot(forward_m_s, turn_deg_s);
                                  },
                                  nullptr});
   window->run(

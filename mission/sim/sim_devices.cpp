@@ -25,6 +25,7 @@
 #include "engine/tracking/tag_area_range.h"
 #include "engine/tracking/tag_detector.h"
 #include "engine/tracking/tag_pose.h"
+#include "mission/camera/track_observation.h"
 
 namespace nadir {
 namespace {
@@ -263,49 +264,12 @@ class SimTrackSource : public TrackSource {
 
     auto result = tracker_->track(image, time_s);
     if (!result) return result.error();
-    TrackObservation obs;
     const CameraIntrinsics intrinsics{cam.f_px,        cam.f_px,     cam.cx_px + 0.5,
                                       cam.cy_px + 0.5, cam.width_px, cam.height_px};
     const sim::UavPose uav = world.uav.pose();
-    if (result->seen()) {
-      bool ranged = false;
-      cv::Vec3d position;
-      // The pose method needs corners; tracked corners come from the dark
-      // square or the scaled appearance, decoded ones from the detector.
-      if (auto pose = estimate_tag_pose(result->corners_px, intrinsics, spec_.robot.tag_size_m)) {
-        position = pose->position_m;
-        obs.range_m = pose->range_m;
-        ranged = true;
-      } else if (auto area = estimate_range_from_area(
-                     result->area_px, result->center_px, cam.width_px, cam.height_px,
-                     intrinsics.hfov_deg(), spec_.robot.tag_size_m)) {
-        position = cv::Vec3d(area->offset_x_m, area->offset_y_m, area->center_range_m);
-        obs.range_m = area->range_m;
-        ranged = true;
-      }
-      if (ranged) {
-        const LevelOffset level =
-            rectify_to_level(position, {uav.roll_deg, uav.pitch_deg, uav.yaw_deg});
-        obs.detected = true;
-        obs.offset_x_m = position[0];
-        obs.offset_y_m = position[1];
-        obs.north_m = level.north_m;
-        obs.east_m = level.east_m;
-      }
-    }
-    const CenteringCommand cmd = obs.detected ? centering_.update(obs.north_m, obs.east_m, time_s)
-                                              : centering_.update_lost(time_s);
-    obs.command_north_m = cmd.north_m;
-    obs.command_east_m = cmd.east_m;
-    obs.frame_bgr = std::move(image);
-    if (result->seen()) {
-      std::vector<cv::Point> outline;
-      for (const cv::Point2d& p : result->corners_px)
-        outline.emplace_back(int(std::lround(p.x - 0.5)), int(std::lround(p.y - 0.5)));
-      const cv::Scalar colour =
-          result->state == TrackState::kDecoded ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 255, 255);
-      cv::polylines(obs.frame_bgr, outline, true, colour, 2, cv::LINE_AA);
-    }
+    TrackObservation obs = observation_from_track(*result, intrinsics, spec_.robot.tag_size_m,
+                                                  {uav.roll_deg, uav.pitch_deg, uav.yaw_deg},
+                                                  centering_, time_s, std::move(image));
     obs.latency_ms = watch.elapsed_ms();
     return obs;
   }
