@@ -2,5 +2,5 @@
 # simulator's implementation of those interfaces (mission/sim/).
 nadir_module(nadir_mission mission nadir_analysis nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 # Real (or recorded) cameras behind the same interfaces (mission/camera/).
-nadir_module(nadir_mission_camera mission/camera nadir_mission nadir_tracking opencv_imgproc)
+nadir_module(nadir_mission_camera mission/camera nadir_mission nadir_tracking nadir_stereo opencv_imgproc)
 nadir_module(nadir_mission_sim mission/sim nadir_mission_camera nadir_sim nadir_tracking)

@@ -23,6 +23,13 @@ std::optional<ConsoleOptions> parse_console_options(int argc, const char* const*
   app.add_option("--nadir-hfov-deg", o.nadir_hfov_deg, "Its horizontal field of view")
       ->check(CLI::Range(5.0, 170.0))
       ->capture_default_str();
+  auto* calib = app.add_option("--stereo-calib", o.stereo_calib,
+                               "Capture with a real stereo rig: its calibration (OpenCV YAML)");
+  auto* left = app.add_option("--left", o.left_camera, "Left camera: /dev/videoN or a folder");
+  auto* right = app.add_option("--right", o.right_camera, "Right camera: /dev/videoN or a folder");
+  calib->needs(left)->needs(right);
+  left->needs(calib)->needs(right);
+  right->needs(calib)->needs(left);
   app.add_option("--replay", o.replay_db,
                  "Supervisor mode: open this archive's mission list and replay a mission")
       ->check(CLI::ExistingFile);

@@ -17,6 +17,9 @@ struct ConsoleOptions {
   // step; the rest of the mission stays simulated (there is no vehicle link).
   std::string nadir_camera;
   double nadir_hfov_deg = 60;
+  // A real stereo rig for the captures: its calibration and the left/right
+  // cameras ("/dev/videoN") or folders of frames.
+  std::string stereo_calib, left_camera, right_camera;
   std::string replay_db;             // supervisor mode: the archive to replay
   std::int64_t replay_mission = -1;  // open this mission at once (-1: the list first)
   double replay_at_s = 0;            // where its replay starts

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "db/sqlite_mission_store.h"
+#include "mission/camera/camera_stereo_source.h"
 #include "mission/camera/camera_track_source.h"
 #include "mission/clock.h"
 #include "mission/mission.h"
@@ -187,6 +188,17 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
     }
     camera = std::move(*opened);
     devices.tracker = camera.get();
+  }
+  std::unique_ptr<StereoSource> stereo;
+  if (!options.stereo_calib.empty()) {
+    auto opened = open_stereo_cameras(options.stereo_calib, options.left_camera,
+                                      options.right_camera, CameraStereoOptions{});
+    if (!opened) {
+      std::fprintf(stderr, "nadir: %s\n", opened.error().message.c_str());
+      return 2;
+    }
+    stereo = std::move(*opened);
+    devices.stereo = stereo.get();
   }
   auto mission = std::make_unique<Mission>(devices, **store, clock, config,
                                            /*synchronous_work=*/false);
