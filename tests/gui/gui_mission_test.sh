@@ -58,6 +58,8 @@ wait_state ChooseSite
 # poll screenshots until both views show it.
 wait_overlay choose-site
 log "overlay: $TEAL teal px (largest region), $RED red px (cables) in the scene"
+# What the operator saw, for gui_replay to compare its rebuilt view with.
+echo "$TEAL $RED" >"$ART/choose-site.counts"
 
 # The recommendation is recorded after the alarms of the comparison: once it
 # is in the archive, so are they.

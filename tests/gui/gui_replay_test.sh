@@ -89,6 +89,16 @@ while [[ $last != Done ]]; do
   if [[ $state == ChooseSite ]]; then
     wait_overlay replay-choose-site
     log "overlay: $TEAL teal px, $RED red px (the captures re-analysed)"
+    # The same views as the operator's at that step: the share of teal
+    # (largest region) to red (cables) does not depend on the views' scale.
+    # Within 40 %: the two screens differ in alarm strip, replay bar (so the
+    # scale, and the anti-aliased edges with it) and the hover highlight; a
+    # missing overlay, cable or region is far outside that.
+    if read -r LIVE_TEAL LIVE_RED <"$BUILD/gui-artifacts/choose-site.counts" 2>/dev/null; then
+      python3 -c "import sys; l=$LIVE_TEAL/$LIVE_RED; r=$TEAL/$RED; sys.exit(0 if abs(r-l) <= 0.4*l else 1)" ||
+        fail "replayed overlay differs from the operator's: teal/red $TEAL/$RED vs $LIVE_TEAL/$LIVE_RED"
+      log "overlay matches the operator's (teal/red $TEAL/$RED vs $LIVE_TEAL/$LIVE_RED)"
+    fi
     # Read-only: Enter (accept), K and Ctrl+K (acknowledge) change nothing.
     key Return k ctrl+k
     t0=$EPOCHREALTIME
