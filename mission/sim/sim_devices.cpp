@@ -20,11 +20,8 @@
 #include "engine/stereo/stereo_calibration.h"
 #include "engine/stereo/stereo_pipeline.h"
 #include "engine/tracking/centering.h"
-#include "engine/tracking/geo_rectify.h"
 #include "engine/tracking/robot_tracker.h"
-#include "engine/tracking/tag_area_range.h"
 #include "engine/tracking/tag_detector.h"
-#include "engine/tracking/tag_pose.h"
 #include "mission/camera/track_observation.h"
 
 namespace nadir {
