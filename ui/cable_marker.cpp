@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "mission/cross_view_site.h"
@@ -40,22 +41,21 @@ std::optional<Pixel> cable_pixel_in(const CaptureOutcome& from, const CaptureOut
   const double median = sorted[sorted.size() / 2];
   constexpr double kOnLineM = 0.03;
 
-  std::optional<Pixel> best;
-  double best_d = std::numeric_limits<double>::max();
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  // The points on the line, nearest the camera first; the first that lies in
+  // a valid cell gives the pixel (the cell search runs once per frame).
+  std::vector<std::pair<double, std::size_t>> on_line;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (std::abs(offsets[i] - median) <= kOnLineM)
+      on_line.emplace_back(std::hypot(points[i].x_m, points[i].y_m), i);
+  std::sort(on_line.begin(), on_line.end());
+  for (const auto& [d, i] : on_line) {
     const GroundPoint& p = points[i];
-    const double d = std::hypot(p.x_m, p.y_m);
-    if (std::abs(offsets[i] - median) > kOnLineM || d >= best_d) continue;
-    for (const CellPlane& c : to.analysis.grid.cells) {
-      if (!c.valid || p.x_m < c.x_min_m || p.x_m > c.x_max_m || p.y_m < c.y_min_m ||
-          p.y_m > c.y_max_m)
-        continue;
-      best_d = d;
-      best = Pixel{(c.col0 + c.col1) / 2.0, (c.row0 + c.row1) / 2.0};
-      break;
-    }
+    for (const CellPlane& c : to.analysis.grid.cells)
+      if (c.valid && p.x_m >= c.x_min_m && p.x_m <= c.x_max_m && p.y_m >= c.y_min_m &&
+          p.y_m <= c.y_max_m)
+        return Pixel{(c.col0 + c.col1) / 2.0, (c.row0 + c.row1) / 2.0};
   }
-  return best;
+  return std::nullopt;
 }
 
 }  // namespace
