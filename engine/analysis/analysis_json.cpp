@@ -82,9 +82,13 @@ nlohmann::json site_analysis_to_json(const SiteAnalysis& a, const PointCloud& cl
       {"cables", std::move(cables)},
       {"timings_ms",
        {{"planes", a.timings.planes_ms},
-        {"traversability", a.timings.traversability_ms},
         {"cables", a.timings.cables_ms},
-        {"total", a.timings.total_ms}}},
+        {"traversability", a.timings.traversability_ms},
+        {"site", a.timings.site_ms},
+        {"total", a.timings.total_ms},
+        {"total_cpu", a.timings.total_cpu_ms},
+        // What "total" spans: the analysis stages only, never the loading.
+        {"total_covers", kAnalysisTotalCovers}}},
   };
 }
 

@@ -1,6 +1,9 @@
 // analyze_cloud: the whole deployment-site analysis of one capture — planes,
-// traversability, cables and the recommended site — with its timings.
+// traversability, cables and the recommended site — with its timings, and
+// the workspace that keeps its scratch memory from capture to capture.
 #pragma once
+
+#include <vector>
 
 #include "engine/analysis/analysis_params.h"
 #include "engine/cables/cable_detector.h"
@@ -11,12 +14,18 @@
 
 namespace nadir {
 
+// Stage times of one analysis. total_ms spans exactly the stages in
+// kAnalysisTotalCovers (not loading the cloud, not writing results).
 struct AnalysisTimings {
   double planes_ms = 0;
-  double traversability_ms = 0;  // graph, regions and the site choice
   double cables_ms = 0;
-  double total_ms = 0;
+  double traversability_ms = 0;  // graph and regions
+  double site_ms = 0;            // cable hazards and the site choice
+  double total_ms = 0;           // wall clock
+  double total_cpu_ms = 0;       // the same span in the analysing thread's CPU time
 };
+inline constexpr const char* kAnalysisTotalCovers[] = {"planes", "cables", "traversability",
+                                                       "site"};
 
 struct SiteAnalysis {
   PlaneGrid grid;
@@ -26,10 +35,26 @@ struct SiteAnalysis {
   AnalysisTimings timings;
 };
 
+// Every scratch buffer of the analysis. Fresh memory is what an analysis
+// costs most (a first-touched page costs more than the arithmetic on it), so
+// whoever analyses capture after capture — the mission, the console, a
+// benchmark — keeps one workspace and passes it to every call. A workspace
+// serves one analysis at a time; results never depend on what it held.
+// The site choice keeps its own buffers (engine/terrain/site.*); it gets a
+// member here when it takes a scratch argument.
+struct AnalysisWorkspace {
+  PlaneGridScratch planes;
+  TraversabilityScratch traversability;
+  CableScratch cables;
+  std::vector<GroundPoint> hazards;  // the site stage's input
+};
+
 // The ground points (camera frame) under the cables' pixels: the site keeps
 // its distance from them.
 std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables);
 
-SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params);
+// With workspace == nullptr the call uses a workspace of its own (fresh memory).
+SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
+                           AnalysisWorkspace* workspace = nullptr);
 
 }  // namespace nadir

@@ -1,5 +1,6 @@
 // Cable detection: height image, Sobel edges that never touch holes, a fine
-// Hough accumulator scored in thesis units, and a ridge-shape check.
+// Hough accumulator scored in thesis units, and a ridge-shape check. Scratch
+// memory comes from a CableScratch, so a reused one costs no fresh pages.
 #include "engine/cables/cable_detector.h"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstddef>
 #include <numbers>
 
+#include "engine/common/scratch_memory.h"
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
@@ -20,114 +22,31 @@ constexpr double kSameLineDeg = 3.0;
 constexpr double kSameLinePx = 40.0;
 // Keeps pathological clouds (noise everywhere) bounded in time and memory.
 constexpr std::size_t kMaxCandidateCells = 50000;
+// The focal length is fitted on every 7th point: plenty for one number.
+constexpr std::size_t kFocalStride = 7;
 
-// Height image over pixels. Holes (pixels without a finite, positive z) are
-// marked invalid; their h is never read by an edge decision.
-struct HeightImage {
+// Depth image over pixels: z, NaN where there is no point (no finite,
+// positive z). Scratch memory, overwritten by every detection.
+struct DepthImage {
   int width = 0, height = 0;
-  std::vector<float> h;
-  std::vector<float> z;
-  std::vector<std::uint8_t> valid;
+  const float* z = nullptr;
+  double mean_z = 0;
   int holes = 0;
+  double focal_uu = 0, focal_ux = 0;  // sums of the focal length fit
 };
-
-// Focal length from the pinhole relation x/z = (col - cx) / f, least squares
-// over a subsample of the points (it is one number for the whole cloud); it
-// turns the cable width limit into pixels. 0 when x/y do not allow it.
-double estimate_focal_px(const PointCloud& cloud) {
-  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
-  double uu = 0, ux = 0;
-  for (std::size_t k = 0; k < cloud.points.size(); k += 7) {
-    const CloudPoint& pt = cloud.points[k];
-    if (!std::isfinite(pt.z_m) || pt.z_m <= 0 || !std::isfinite(pt.x_m) || !std::isfinite(pt.y_m))
-      continue;
-    const double u = pt.col - cx, v = pt.row - cy;
-    uu += u * u + v * v;
-    ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
-  }
-  const double f = ux > 1e-9 ? uu / ux : 0.0;
-  return std::isfinite(f) && f > 0 ? f : 0.0;
-}
-
-HeightImage make_height_image(const PointCloud& cloud, const CableParams& p) {
-  HeightImage img;
-  img.width = cloud.width;
-  img.height = cloud.height;
-  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
-  img.h.assign(n, 0.0f);
-  img.z.assign(n, 0.0f);
-  img.valid.assign(n, 0);
-  double z_sum = 0;
-  std::size_t count = 0;
-  for (const CloudPoint& pt : cloud.points) {
-    if (pt.row >= img.height || pt.col >= img.width) continue;
-    if (!std::isfinite(pt.z_m) || pt.z_m <= 0) continue;
-    const std::size_t pix = std::size_t(pt.row) * std::size_t(img.width) + pt.col;
-    if (img.valid[pix]) continue;  // a duplicate pixel: keep the first
-    img.valid[pix] = 1;
-    img.z[pix] = pt.z_m;
-    z_sum += pt.z_m;
-    ++count;
-  }
-  img.holes = int(n - count);
-  if (count == 0) return img;
-  const double mean_z = z_sum / double(count);
-  for (std::size_t pix = 0; pix < n; ++pix) {
-    if (!img.valid[pix]) continue;
-    const double hv = (mean_z - img.z[pix]) * p.height_scale;
-    img.h[pix] = float(std::max(hv, p.height_clamp));
-  }
-  return img;
-}
 
 // Edge pixels as parallel arrays (the Hough loop streams over col/row).
 struct Edges {
   std::vector<float> col, row, g_col, g_row, z;
   std::size_t size() const { return col.size(); }
+  void clear() {
+    col.clear();
+    row.clear();
+    g_col.clear();
+    g_row.clear();
+    z.clear();
+  }
 };
-
-// Sobel |dh/dcol| + |dh/drow| over pixels whose 3x3 window is all points.
-// Holes are neither filled high (the thesis' text: every hole border becomes
-// an edge and 20 % holes flood the accumulator) nor left at the mean level
-// (its code: a hole on ground far from the mean, or on a cable, is a step)
-// nor filled from neighbours (nearest-fill moves a cable edge crossing a hole
-// to the hole's middle). A window touching a hole is simply not an edge: it
-// costs a cable about a quarter of its edge pixels and can never invent one.
-Edges sobel_edges(const HeightImage& img, double threshold) {
-  Edges e;
-  const int w = img.width, hgt = img.height;
-  if (w < 3 || hgt < 3) return e;
-  // valid3[i][j]: pixels j-1, j, j+1 of row i are all points.
-  std::vector<std::uint8_t> valid3(img.valid.size(), 0);
-  for (int i = 0; i < hgt; ++i) {
-    const std::uint8_t* v = &img.valid[std::size_t(i) * std::size_t(w)];
-    std::uint8_t* o = &valid3[std::size_t(i) * std::size_t(w)];
-    for (int j = 1; j + 1 < w; ++j) o[j] = std::uint8_t(v[j - 1] & v[j] & v[j + 1]);
-  }
-  const float thr = float(threshold);
-  for (int i = 1; i + 1 < hgt; ++i) {
-    const std::size_t base = std::size_t(i) * std::size_t(w);
-    const float* up = &img.h[base - std::size_t(w)];
-    const float* mid = &img.h[base];
-    const float* dn = &img.h[base + std::size_t(w)];
-    const std::uint8_t* vu = &valid3[base - std::size_t(w)];
-    const std::uint8_t* vm = &valid3[base];
-    const std::uint8_t* vd = &valid3[base + std::size_t(w)];
-    for (int j = 1; j + 1 < w; ++j) {
-      if (!(vu[j] & vm[j] & vd[j])) continue;
-      const float gc =
-          (up[j + 1] + 2 * mid[j + 1] + dn[j + 1]) - (up[j - 1] + 2 * mid[j - 1] + dn[j - 1]);
-      const float gr = (dn[j - 1] + 2 * dn[j] + dn[j + 1]) - (up[j - 1] + 2 * up[j] + up[j + 1]);
-      if (std::abs(gc) + std::abs(gr) <= thr) continue;
-      e.col.push_back(float(j));
-      e.row.push_back(float(i));
-      e.g_col.push_back(gc);
-      e.g_row.push_back(gr);
-      e.z.push_back(img.z[base + std::size_t(j)]);
-    }
-  }
-  return e;
-}
 
 // A line with its normal angle in [0, 180) and a signed rho: one value per
 // line, which halves the voting against the thesis' [0, 360) x rho >= 0.
@@ -136,6 +55,166 @@ struct Line {
   double rho_px = 0;
   int votes = 0;
 };
+
+}  // namespace
+
+struct CableScratch::Buffers {
+  ScratchArray<float> depth;  // width x height
+  // Three rolling image rows for the Sobel window: heights and, per pixel,
+  // whether the pixel and its left and right neighbours are all points.
+  std::vector<float> h_rows;
+  std::vector<std::int32_t> valid3_rows;
+  std::vector<float> g_col, g_row;  // one row of gradients
+  std::vector<std::int32_t> keep;   // one row: edge or not
+  Edges edges;
+  std::vector<int> rho_index;                                // per edge, for one angle
+  std::vector<std::uint32_t> partial, plain, score;          // one accumulator row
+  std::vector<std::pair<std::uint32_t, std::size_t>> cells;  // (score, cell) above min_votes
+  std::vector<Line> examined;
+  std::vector<int> hist;
+};
+
+CableScratch::CableScratch() : buffers_(std::make_unique<Buffers>()) {}
+CableScratch::CableScratch(CableScratch&&) noexcept = default;
+CableScratch& CableScratch::operator=(CableScratch&&) noexcept = default;
+CableScratch::~CableScratch() = default;
+
+namespace {
+
+// Focal length from the pinhole relation x/z = (col - cx) / f, least squares
+// over every 7th point (it is one number for the whole cloud); it turns the
+// cable width limit into pixels. 0 when x/y do not allow it.
+double focal_px(const DepthImage& img) {
+  const double f = img.focal_ux > 1e-9 ? img.focal_uu / img.focal_ux : 0.0;
+  return std::isfinite(f) && f > 0 ? f : 0.0;
+}
+
+// Scatters the points' z into the depth image (the first point of a pixel
+// wins) and takes their mean in point order. The same pass gathers the
+// focal length's sums over every 7th point (see focal_px).
+DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer) {
+  DepthImage img;
+  img.width = cloud.width;
+  img.height = cloud.height;
+  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+  float* z = buffer.fill_bytes(n, 0xff);  // all bits set: a NaN
+  img.z = z;
+  double z_sum = 0;
+  std::size_t count = 0;
+  const std::size_t w = std::size_t(img.width);
+  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
+  const std::size_t np = cloud.points.size();
+  const CloudPoint* points = cloud.points.data();
+  for (std::size_t k = 0, next_focal = 0; k < np; ++k) {
+    const CloudPoint& pt = points[k];
+    if (k == next_focal) {
+      next_focal += kFocalStride;
+      if (std::isfinite(pt.z_m) && pt.z_m > 0 && std::isfinite(pt.x_m) && std::isfinite(pt.y_m)) {
+        const double u = pt.col - cx, v = pt.row - cy;
+        img.focal_uu += u * u + v * v;
+        img.focal_ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
+      }
+    }
+    if (pt.row >= img.height || pt.col >= img.width) continue;
+    if (!std::isfinite(pt.z_m) || pt.z_m <= 0) continue;
+    float& slot = z[std::size_t(pt.row) * w + pt.col];
+    if (slot == slot) continue;  // a duplicate pixel: keep the first
+    slot = pt.z_m;
+    z_sum += pt.z_m;
+    ++count;
+  }
+  img.holes = int(n - count);
+  img.mean_z = count > 0 ? z_sum / double(count) : 0.0;
+  return img;
+}
+
+// Heights of image row i, h = (mean z - z) * scale clamped from below (NaN
+// at holes, never read there: an edge's whole window is points), and
+// valid3[j] = -1 when pixels j-1, j, j+1 are points, else 0.
+void height_row(const DepthImage& img, int i, const CableParams& p, float* __restrict h,
+                std::int32_t* __restrict valid3) {
+  const int w = img.width;
+  const float* __restrict z = img.z + std::size_t(i) * std::size_t(w);
+  const double mean = img.mean_z, scale = p.height_scale, clamp = p.height_clamp;
+  for (int j = 0; j < w; ++j) {
+    const double hv = (mean - z[j]) * scale;
+    h[j] = float(hv < clamp ? clamp : hv);  // std::max(hv, clamp)
+  }
+  valid3[0] = valid3[w - 1] = 0;
+  for (int j = 1; j + 1 < w; ++j)
+    valid3[j] = -std::int32_t((z[j - 1] == z[j - 1]) & (z[j] == z[j]) & (z[j + 1] == z[j + 1]));
+}
+
+// One row of the Sobel operator: gradients, and keep[j] = -1 where the
+// pixel's window is all points and |g_col| + |g_row| is not at most the
+// threshold (so a NaN height counts, as it always did). Whether any is kept.
+bool sobel_row(const float* __restrict up, const float* __restrict mid, const float* __restrict dn,
+               const std::int32_t* __restrict vu, const std::int32_t* __restrict vm,
+               const std::int32_t* __restrict vd, int w, float thr, float* __restrict gcs,
+               float* __restrict grs, std::int32_t* __restrict keep) {
+  std::int32_t any = 0;
+  for (int j = 1; j + 1 < w; ++j) {
+    const float gc =
+        (up[j + 1] + 2 * mid[j + 1] + dn[j + 1]) - (up[j - 1] + 2 * mid[j - 1] + dn[j - 1]);
+    const float gr = (dn[j - 1] + 2 * dn[j] + dn[j + 1]) - (up[j - 1] + 2 * up[j] + up[j + 1]);
+    gcs[j] = gc;
+    grs[j] = gr;
+    const float m = std::abs(gc) + std::abs(gr);
+    const std::int32_t strong = -std::int32_t((m > thr) | (m != m) | (thr != thr));
+    keep[j] = vu[j] & vm[j] & vd[j] & strong;
+    any |= keep[j];
+  }
+  return any != 0;
+}
+
+// Sobel |dh/dcol| + |dh/drow| over pixels whose 3x3 window is all points.
+// Holes are neither filled high (the thesis' text: every hole border becomes
+// an edge and 20 % holes flood the accumulator) nor left at the mean level
+// (its code: a hole on ground far from the mean, or on a cable, is a step)
+// nor filled from neighbours (nearest-fill moves a cable edge crossing a hole
+// to the hole's middle). A window touching a hole is simply not an edge: it
+// costs a cable about a quarter of its edge pixels and can never invent one.
+// Heights are made three rows at a time, so the image itself is only depth.
+void sobel_edges(const DepthImage& img, const CableParams& p, CableScratch::Buffers& b) {
+  Edges& e = b.edges;
+  e.clear();
+  const int w = img.width, hgt = img.height;
+  if (w < 3 || hgt < 3) return;
+  const std::size_t ws = std::size_t(w);
+  b.h_rows.resize(3 * ws);
+  b.valid3_rows.resize(3 * ws);
+  b.g_col.resize(ws);
+  b.g_row.resize(ws);
+  b.keep.resize(ws);
+  const auto h_of = [&](int i) { return &b.h_rows[std::size_t(i % 3) * ws]; };
+  const auto v_of = [&](int i) { return &b.valid3_rows[std::size_t(i % 3) * ws]; };
+  height_row(img, 0, p, h_of(0), v_of(0));
+  height_row(img, 1, p, h_of(1), v_of(1));
+  const float thr = float(p.sobel_threshold);
+  for (int i = 1; i + 1 < hgt; ++i) {
+    height_row(img, i + 1, p, h_of(i + 1), v_of(i + 1));
+    const float* up = h_of(i - 1);
+    const float* mid = h_of(i);
+    const float* dn = h_of(i + 1);
+    const std::int32_t* vu = v_of(i - 1);
+    const std::int32_t* vm = v_of(i);
+    const std::int32_t* vd = v_of(i + 1);
+    float* gcs = b.g_col.data();
+    float* grs = b.g_row.data();
+    std::int32_t* keep = b.keep.data();
+    const bool any = sobel_row(up, mid, dn, vu, vm, vd, w, thr, gcs, grs, keep);
+    if (!any) continue;
+    const float* z = img.z + std::size_t(i) * ws;
+    for (int j = 1; j + 1 < w; ++j) {
+      if (!keep[j]) continue;
+      e.col.push_back(float(j));
+      e.row.push_back(float(i));
+      e.g_col.push_back(gcs[j]);
+      e.g_row.push_back(grs[j]);
+      e.z.push_back(z[j]);
+    }
+  }
+}
 
 // Orientation difference (mod 180, [0, 90]) and rho difference of b against
 // a, with b flipped to the representation nearest a's normal.
@@ -158,23 +237,24 @@ double thesis_rho_difference(const Line& a, const Line& b) {
   return std::abs(std::abs(a.rho_px) - std::abs(b.rho_px));
 }
 
+// The accumulator's geometry. It is voted one angle (row) at a time and only
+// the cells scoring above min_votes are kept, so it never exists whole.
 struct Accumulator {
   int n_theta = 0, n_rho = 0;
   double theta_step_deg = 0, rho_bin_px = 0, rho_offset_px = 0;
   int window = 1;  // fine rho bins a line's score sums over
-  std::vector<std::uint32_t> score;
 
-  Line line(std::size_t cell) const {
+  Line line(std::size_t cell, std::uint32_t score) const {
     const int t = int(cell / std::size_t(n_rho)), r = int(cell % std::size_t(n_rho));
     Line l;
     l.theta_deg = t * theta_step_deg;
     l.rho_px = (r + 0.5 * window) * rho_bin_px - rho_offset_px;
-    l.votes = int(score[cell]);
+    l.votes = int(score);
     return l;
   }
 };
 
-Accumulator vote(const Edges& e, int width, int height, const CableParams& p) {
+Accumulator accumulator_for(int width, int height, const CableParams& p) {
   Accumulator acc;
   const int sub_t = std::max(1, p.theta_subdivisions);
   acc.window = std::max(1, p.rho_subdivisions);
@@ -185,27 +265,58 @@ Accumulator vote(const Edges& e, int width, int height, const CableParams& p) {
   // Signed rho over [0, 180) lies in [-(width - 1), diag].
   acc.rho_offset_px = double(width) + acc.rho_bin_px;
   acc.n_rho = int(std::ceil((diag + acc.rho_offset_px) / acc.rho_bin_px)) + acc.window + 2;
-  acc.score.assign(std::size_t(acc.n_theta) * std::size_t(acc.n_rho), 0);
-  const std::size_t n = e.size();
-  std::vector<int> idx(n);
-  std::vector<std::uint32_t> plain(std::size_t(acc.n_rho));
+  return acc;
+}
+
+// Votes every edge pixel at every angle and collects (score, cell) for the
+// cells scoring above min_votes, in cell order. A row whose fullest fine bin
+// times the window cannot pass min_votes is not scored at all.
+void vote(const Edges& e, const Accumulator& acc, std::uint32_t min_votes,
+          CableScratch::Buffers& b) {
+  b.cells.clear();
+  const std::size_t n = e.size(), n_rho = std::size_t(acc.n_rho);
+  b.rho_index.resize(n);
+  b.partial.resize(4 * n_rho);
+  b.plain.resize(n_rho);
+  b.score.resize(n_rho);
+  std::uint32_t* __restrict h4 = b.partial.data();
+  int* __restrict idx = b.rho_index.data();
+  std::uint32_t* __restrict plain = b.plain.data();
+  std::uint32_t* __restrict score = b.score.data();
+  const float* __restrict col = e.col.data();
+  const float* __restrict row = e.row.data();
   const float inv_bin = float(1.0 / acc.rho_bin_px), offset = float(acc.rho_offset_px);
+  const std::size_t window = std::size_t(acc.window);
   for (int t = 0; t < acc.n_theta; ++t) {
     const float c = float(std::cos(t * acc.theta_step_deg * kDegToRad));
     const float s = float(std::sin(t * acc.theta_step_deg * kDegToRad));
     // Two passes: the index computation vectorises, the scatter cannot.
-    for (std::size_t k = 0; k < n; ++k)
-      idx[k] = int((e.col[k] * c + e.row[k] * s + offset) * inv_bin);
-    std::uint32_t* row = &acc.score[std::size_t(t) * std::size_t(acc.n_rho)];
-    for (std::size_t k = 0; k < n; ++k) ++row[idx[k]];
-    // Sliding window one thesis rho bin wide.
-    if (acc.window > 1) {
-      std::copy(row, row + acc.n_rho, plain.begin());
-      for (int k = 1; k < acc.window; ++k)
-        for (int r = 0; r + k < acc.n_rho; ++r) row[r] += plain[std::size_t(r + k)];
+    for (std::size_t k = 0; k < n; ++k) idx[k] = int((col[k] * c + row[k] * s + offset) * inv_bin);
+    // Neighbouring edge pixels often share a bin: four histograms keep the
+    // increments independent of each other.
+    std::fill(h4, h4 + 4 * n_rho, 0u);
+    std::size_t k = 0;
+    for (; k + 4 <= n; k += 4) {
+      ++h4[idx[k]];
+      ++h4[n_rho + std::size_t(idx[k + 1])];
+      ++h4[2 * n_rho + std::size_t(idx[k + 2])];
+      ++h4[3 * n_rho + std::size_t(idx[k + 3])];
     }
+    for (; k < n; ++k) ++h4[idx[k]];
+    std::uint32_t fullest = 0;
+    for (std::size_t r = 0; r < n_rho; ++r) {
+      plain[r] = h4[r] + h4[n_rho + r] + h4[2 * n_rho + r] + h4[3 * n_rho + r];
+      fullest = std::max(fullest, plain[r]);
+    }
+    if (std::uint64_t(fullest) * window <= min_votes) continue;
+    // Sliding window one thesis rho bin wide.
+    std::copy(plain, plain + n_rho, score);
+    for (std::size_t shift = 1; shift < window; ++shift)
+      for (std::size_t r = 0; r + shift < n_rho; ++r) score[r] += plain[r + shift];
+    const std::size_t base = std::size_t(t) * n_rho;
+    for (std::size_t r = 0; r < n_rho; ++r)
+      if (score[r] > min_votes) b.cells.emplace_back(score[r], base + r);
   }
-  return acc;
 }
 
 // Shape of a candidate line: is it one edge of a thin raised ridge?
@@ -215,7 +326,7 @@ struct RidgeCheck {
 };
 
 RidgeCheck check_ridge(const Line& l, const Edges& e, int width, double focal_px, double band_px,
-                       const CableParams& p) {
+                       const CableParams& p, std::vector<int>& hist) {
   RidgeCheck out;
   const double c = std::cos(l.theta_deg * kDegToRad), s = std::sin(l.theta_deg * kDegToRad);
   int own = 0;
@@ -231,7 +342,7 @@ RidgeCheck check_ridge(const Line& l, const Edges& e, int width, double focal_px
   // The ridge rises from this edge towards `side` (h grows with nearness).
   const double side = g_sum >= 0 ? 1.0 : -1.0;
   const double max_w_px = (focal_px > 0 ? p.max_cable_width_m * focal_px / z_min : 0.1 * width) + 3;
-  std::vector<int> hist(std::size_t(std::ceil(max_w_px)) + 2, 0);
+  hist.assign(std::size_t(std::ceil(max_w_px)) + 2, 0);
   for (std::size_t k = 0; k < e.size(); ++k) {
     const double t = side * (e.col[k] * c + e.row[k] * s - l.rho_px);
     if (t <= band_px || t >= max_w_px) continue;
@@ -277,30 +388,9 @@ Cable make_cable(const Line& l, double partner_offset_px, CableClass cls, const 
   return cable;
 }
 
-}  // namespace
-
-CableDetection detect_cables(const PointCloud& cloud, const CableParams& p) {
-  const Stopwatch clock;
-  CableDetection out;
-  if (cloud.width <= 0 || cloud.height <= 0 || p.theta_bins <= 0 || p.rho_bins <= 0) return out;
-  const HeightImage img = make_height_image(cloud, p);
-  out.hole_pixels = img.holes;
-  const Edges edges = sobel_edges(img, p.sobel_threshold);
-  out.edge_pixels = int(edges.size());
-  if (edges.size() == 0) {
-    out.elapsed_ms = clock.elapsed_ms();
-    return out;
-  }
-  const Accumulator acc = vote(edges, img.width, img.height, p);
-  const double thesis_rho_bin_px = std::hypot(double(img.width), double(img.height)) / p.rho_bins;
-  const double rho_separation_px = p.secondary_min_rho_separation_bins * thesis_rho_bin_px;
-  // Edge pixels of a line: the band its window covers, plus half a pixel for
-  // the angle step.
-  const double band_px = 0.5 * thesis_rho_bin_px + 0.5;
-
-  std::vector<std::pair<std::uint32_t, std::size_t>> cells;
-  for (std::size_t i = 0; i < acc.score.size(); ++i)
-    if (acc.score[i] > std::uint32_t(std::max(0, p.min_votes))) cells.emplace_back(acc.score[i], i);
+// The candidate cells strongest first (ties: lower cell first), at most
+// kMaxCandidateCells of them.
+void sort_candidates(std::vector<std::pair<std::uint32_t, std::size_t>>& cells) {
   auto stronger = [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   };
@@ -309,14 +399,27 @@ CableDetection detect_cables(const PointCloud& cloud, const CableParams& p) {
     cells.resize(kMaxCandidateCells);
   }
   std::sort(cells.begin(), cells.end(), stronger);
+}
 
-  std::vector<Line> examined;
-  double focal_px = -1;  // estimated on the first shape check
+// The thesis' vote rules over the candidates, strongest first, with the
+// ridge-shape check: the primary cable and at most one secondary.
+void choose_cables(const DepthImage& img, const Accumulator& acc, const CableParams& p,
+                   CableScratch::Buffers& b, CableDetection& out) {
+  const Edges& edges = b.edges;
+  const int width = img.width;
+  const double thesis_rho_bin_px = std::hypot(double(width), double(img.height)) / p.rho_bins;
+  const double rho_separation_px = p.secondary_min_rho_separation_bins * thesis_rho_bin_px;
+  // Edge pixels of a line: the band its window covers, plus half a pixel for
+  // the angle step.
+  const double band_px = 0.5 * thesis_rho_bin_px + 0.5;
+  std::vector<Line>& examined = b.examined;
+  examined.clear();
+  const double focal = focal_px(img);
   bool have_primary = false;
   Line primary;
-  for (const auto& cell : cells) {
+  for (const auto& cell : b.cells) {
     if (int(examined.size()) >= p.max_candidate_lines) break;
-    const Line l = acc.line(cell.second);
+    const Line l = acc.line(cell.second, cell.first);
     bool seen = false;
     for (const Line& x : examined) {
       double dt = 0, dr = 0;
@@ -346,27 +449,45 @@ CableDetection detect_cables(const PointCloud& cloud, const CableParams& p) {
     }
     RidgeCheck ridge;
     if (p.require_paired_edges) {
-      if (focal_px < 0) focal_px = estimate_focal_px(cloud);
-      ridge = check_ridge(l, edges, img.width, focal_px, band_px, p);
+      ridge = check_ridge(l, edges, width, focal, band_px, p, b.hist);
       if (!ridge.ok) {
         ++out.rejected_lines;
         continue;
       }
     }
-    if (!have_primary) {
-      have_primary = true;
-      primary = l;
-      out.best_votes = l.votes;
-      out.cables.push_back(
-          make_cable(l, ridge.partner_offset_px, CableClass::Primary, edges, band_px));
-    } else {
-      out.cables.push_back(
-          make_cable(l, ridge.partner_offset_px, CableClass::Secondary, edges, band_px));
-      break;
-    }
+    const CableClass cls = have_primary ? CableClass::Secondary : CableClass::Primary;
+    out.cables.push_back(make_cable(l, ridge.partner_offset_px, cls, edges, band_px));
+    if (have_primary) break;
+    have_primary = true;
+    primary = l;
+    out.best_votes = l.votes;
+  }
+}
+
+}  // namespace
+
+CableDetection detect_cables(const PointCloud& cloud, const CableParams& p, CableScratch& scratch) {
+  const Stopwatch clock;
+  CableDetection out;
+  if (cloud.width <= 0 || cloud.height <= 0 || p.theta_bins <= 0 || p.rho_bins <= 0) return out;
+  CableScratch::Buffers& b = *scratch.buffers_;
+  const DepthImage img = make_depth_image(cloud, b.depth);
+  out.hole_pixels = img.holes;
+  sobel_edges(img, p, b);
+  out.edge_pixels = int(b.edges.size());
+  if (b.edges.size() > 0) {
+    const Accumulator acc = accumulator_for(img.width, img.height, p);
+    vote(b.edges, acc, std::uint32_t(std::max(0, p.min_votes)), b);
+    sort_candidates(b.cells);
+    choose_cables(img, acc, p, b, out);
   }
   out.elapsed_ms = clock.elapsed_ms();
   return out;
+}
+
+CableDetection detect_cables(const PointCloud& cloud, const CableParams& p) {
+  CableScratch scratch;
+  return detect_cables(cloud, p, scratch);
 }
 
 }  // namespace nadir

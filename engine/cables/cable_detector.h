@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/cables/cable_params.h"
@@ -39,9 +40,27 @@ struct CableDetection {
   double elapsed_ms = 0;
 };
 
+// The detector's scratch memory (depth image, edge lists, accumulator rows),
+// kept between calls by its owner so that a capture does not pay for fresh
+// pages (an AnalysisWorkspace holds one). One detection at a time.
+class CableScratch {
+ public:
+  CableScratch();
+  CableScratch(CableScratch&&) noexcept;
+  CableScratch& operator=(CableScratch&&) noexcept;
+  ~CableScratch();
+  struct Buffers;  // defined in cable_detector.cpp
+
+ private:
+  friend CableDetection detect_cables(const PointCloud&, const CableParams&, CableScratch&);
+  std::unique_ptr<Buffers> buffers_;
+};
+
 // Never throws; an empty cloud or one made of holes gives no cable. Holes are
 // never edges: a pixel is an edge only if its whole 3x3 Sobel window has
-// points (see cable_detector.cpp for why).
+// points (see cable_detector.cpp for why). The same result with any scratch.
+CableDetection detect_cables(const PointCloud& cloud, const CableParams& params,
+                             CableScratch& scratch);
 CableDetection detect_cables(const PointCloud& cloud, const CableParams& params);
 
 }  // namespace nadir

@@ -16,14 +16,22 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+// Two doubles in one SSE register (GCC/Clang vector extension): each lane
+// rounds exactly as the scalar operation would, so the sums stay the same
+// bits as a scalar loop while taking half the instructions.
+typedef double Double2 __attribute__((vector_size(16)));
+
 // Sums of one cell's points, shifted by the cell's first point so the moments
 // stay well-conditioned however far the cloud is from the camera origin.
 struct CellSums {
   std::int64_t n = 0;
   double x0 = 0, y0 = 0, z0 = 0;  // the shift
-  double sx = 0, sy = 0, sz = 0;
-  double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, szz = 0;
-  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  Double2 s_x_y{0, 0};            // sx, sy
+  Double2 s_z_xx{0, 0};           // sz, sxx
+  Double2 s_xy_yy{0, 0};          // sxy, syy
+  Double2 s_xz_yz{0, 0};          // sxz, syz
+  double s_zz = 0;
+  Double2 lo{0, 0}, hi{0, 0};  // x_min, y_min and x_max, y_max
 };
 
 // Least-squares line u = k * (t - t_ref) + m over (t, u) pairs, for the
@@ -52,14 +60,13 @@ struct LineSums {
 };
 
 // Pixel index -> grid index, for half-open ranges start(k) = k * size / parts.
-std::vector<int> bin_lookup(int size, int parts) {
-  std::vector<int> bin(std::size_t(std::max(size, 0)), 0);
+void bin_lookup(int size, int parts, std::vector<int>& bin) {
+  bin.assign(std::size_t(std::max(size, 0)), 0);
   for (int k = 0; k < parts; ++k) {
     const int begin = int(std::int64_t(k) * size / parts);
     const int end = int(std::int64_t(k + 1) * size / parts);
     for (int i = begin; i < end; ++i) bin[std::size_t(i)] = k;
   }
-  return bin;
 }
 
 // Angle between two unit vectors; atan2 keeps small angles accurate.
@@ -76,10 +83,12 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   cell.points = int(s.n);
   if (s.n < std::max(min_points, 3)) return;
   const double n = double(s.n);
-  const double mx = s.sx / n, my = s.sy / n, mz = s.sz / n;
+  const double sx = s.s_x_y[0], sy = s.s_x_y[1], sz = s.s_z_xx[0], sxx = s.s_z_xx[1];
+  const double sxy = s.s_xy_yy[0], syy = s.s_xy_yy[1], sxz = s.s_xz_yz[0], syz = s.s_xz_yz[1];
+  const double mx = sx / n, my = sy / n, mz = sz / n;
   // Centred second moments.
-  const double cxx = s.sxx - n * mx * mx, cxy = s.sxy - n * mx * my, cyy = s.syy - n * my * my;
-  const double cxz = s.sxz - n * mx * mz, cyz = s.syz - n * my * mz, czz = s.szz - n * mz * mz;
+  const double cxx = sxx - n * mx * mx, cxy = sxy - n * mx * my, cyy = syy - n * my * my;
+  const double cxz = sxz - n * mx * mz, cyz = syz - n * my * mz, czz = s.s_zz - n * mz * mz;
 
   // Points on a line (or one spot) do not define a plane: the x/y scatter
   // must have two clearly non-zero principal axes.
@@ -110,11 +119,11 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   cell.normal = {-a / len, -b / len, 1.0 / len};
   cell.slope_deg = std::atan(std::hypot(a, b)) * kRadToDeg;
   cell.rms_residual_m = std::sqrt(std::max(0.0, czz - a * cxz - b * cyz) / n);
-  cell.x_min_m = s.x_min;
-  cell.x_max_m = s.x_max;
-  cell.y_min_m = s.y_min;
-  cell.y_max_m = s.y_max;
-  cell.points_bbox_area_m2 = (s.x_max - s.x_min) * (s.y_max - s.y_min);
+  cell.x_min_m = s.lo[0];
+  cell.x_max_m = s.hi[0];
+  cell.y_min_m = s.lo[1];
+  cell.y_max_m = s.hi[1];
+  cell.points_bbox_area_m2 = (cell.x_max_m - cell.x_min_m) * (cell.y_max_m - cell.y_min_m);
   cell.valid = true;
 }
 
@@ -215,16 +224,28 @@ int PlaneGrid::cell_index_of_pixel(double row_px, double col_px) const {
   return locate(row_px, height_px, rows) * cols + locate(col_px, width_px, cols);
 }
 
-PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
-  PlaneGrid grid;
+struct PlaneGridScratch::Buffers {
+  std::vector<int> row_bin, col_bin;  // pixel row/column -> grid row/column
+  std::vector<CellSums> sums;
+  std::vector<double> m2, m4;  // kurtosis moments
+};
+
+PlaneGridScratch::PlaneGridScratch() : buffers_(std::make_unique<Buffers>()) {}
+PlaneGridScratch::PlaneGridScratch(PlaneGridScratch&&) noexcept = default;
+PlaneGridScratch& PlaneGridScratch::operator=(PlaneGridScratch&&) noexcept = default;
+PlaneGridScratch::~PlaneGridScratch() = default;
+
+namespace {
+
+// The grid's shape and each cell's pixel bounds; every cell invalid.
+void init_cells(const PointCloud& cloud, const TerrainParams& params, PlaneGrid& grid) {
   // At most 4096 cells a side (one a pixel for any camera we use), so a wild
   // parameter cannot ask for an impossible allocation.
   grid.rows = std::clamp(params.grid_rows, 1, 4096);
   grid.cols = std::clamp(params.grid_cols, 1, 4096);
   grid.width_px = std::max(0, cloud.width);
   grid.height_px = std::max(0, cloud.height);
-  const std::size_t ncells = std::size_t(grid.rows) * std::size_t(grid.cols);
-  grid.cells.resize(ncells);
+  grid.cells.resize(std::size_t(grid.rows) * std::size_t(grid.cols));
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c) {
       CellPlane& cell = grid.cells[std::size_t(r) * std::size_t(grid.cols) + std::size_t(c)];
@@ -236,58 +257,59 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
       cell.col1 = int(std::int64_t(c + 1) * grid.width_px / grid.cols);
       cell.kurtosis = std::numeric_limits<double>::quiet_NaN();
     }
+}
 
-  // The single pass. Points of one cell usually come in runs (a cell row of
-  // pixels), so sums are kept in locals for the current run and added to the
-  // cell when the run ends: the hot loop then never round-trips memory.
-  const std::vector<int> row_bin = bin_lookup(grid.height_px, grid.rows);
-  const std::vector<int> col_bin = bin_lookup(grid.width_px, grid.cols);
-  std::vector<CellSums> sums(ncells);
+void add_run(CellSums& s, const CellSums& run) {
+  s.n += run.n;
+  s.s_x_y += run.s_x_y;
+  s.s_z_xx += run.s_z_xx;
+  s.s_xy_yy += run.s_xy_yy;
+  s.s_xz_yz += run.s_xz_yz;
+  s.s_zz += run.s_zz;
+  s.lo = run.lo < s.lo ? run.lo : s.lo;  // std::min(s.lo, run.lo) per lane
+  s.hi = s.hi < run.hi ? run.hi : s.hi;  // std::max(s.hi, run.hi) per lane
+}
+
+// The single pass. Points of one cell usually come in runs (a cell row of
+// pixels), so sums are kept in locals for the current run and added to the
+// cell when the run ends: the hot loop then never round-trips memory.
+void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
+  const std::size_t ncells = grid.cells.size();
+  bin_lookup(grid.height_px, grid.rows, b.row_bin);
+  bin_lookup(grid.width_px, grid.cols, b.col_bin);
+  b.sums.assign(ncells, CellSums{});
+  const int* row_bin = b.row_bin.data();
+  const int* col_bin = b.col_bin.data();
+  CellSums* sums = b.sums.data();
   LineSums cam_cols, cam_rows;
   const double col_ref = 0.5 * grid.width_px, row_ref = 0.5 * grid.height_px;
   const std::size_t cols = std::size_t(grid.cols);
+  const int width = grid.width_px, height = grid.height_px;
   std::size_t cur = ncells;  // cell of the current run; ncells = none
   CellSums run;              // the run's sums, shifted by its cell's reference
-  const auto flush = [&]() {
-    if (cur == ncells || run.n == 0) return;
-    CellSums& s = sums[cur];
-    s.n += run.n;
-    s.sx += run.sx;
-    s.sy += run.sy;
-    s.sz += run.sz;
-    s.sxx += run.sxx;
-    s.sxy += run.sxy;
-    s.syy += run.syy;
-    s.sxz += run.sxz;
-    s.syz += run.syz;
-    s.szz += run.szz;
-    s.x_min = std::min(s.x_min, run.x_min);
-    s.x_max = std::max(s.x_max, run.x_max);
-    s.y_min = std::min(s.y_min, run.y_min);
-    s.y_max = std::max(s.y_max, run.y_max);
-  };
+  Double2 ref_xy{0, 0};
   for (const CloudPoint& p : cloud.points) {
-    if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
+    if (p.row >= height || p.col >= width) continue;
     const double x = p.x_m, y = p.y_m, z = p.z_m;
     if (!std::isfinite(x + y + z)) continue;  // any NaN or infinity (or overflow)
     const std::size_t cell = std::size_t(row_bin[p.row]) * cols + std::size_t(col_bin[p.col]);
+    const Double2 xy{x, y};
     if (cell != cur) {
-      flush();
+      if (cur != ncells) add_run(sums[cur], run);
       cur = cell;
       CellSums& s = sums[cell];
       if (s.n == 0) {  // the cell's first point becomes its shift
         s.x0 = x;
         s.y0 = y;
         s.z0 = z;
-        s.x_min = s.x_max = x;
-        s.y_min = s.y_max = y;
+        s.lo = s.hi = xy;
       }
       run = CellSums{};
       run.x0 = s.x0;
       run.y0 = s.y0;
       run.z0 = s.z0;
-      run.x_min = run.x_max = x;
-      run.y_min = run.y_max = y;
+      run.lo = run.hi = xy;
+      ref_xy = Double2{s.x0, s.y0};
       // The camera fit needs far fewer samples than there are points: one a
       // run (about 15 000 on a dense cloud) keeps the division out of the loop.
       if (z > 0) {
@@ -295,38 +317,23 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
         cam_rows.add(p.row - row_ref, y / z);
       }
     }
-    const double dx = x - run.x0, dy = y - run.y0, dz = z - run.z0;
+    const Double2 d = xy - ref_xy;
+    const double dz = z - run.z0;
     ++run.n;
-    run.sx += dx;
-    run.sy += dy;
-    run.sz += dz;
-    run.sxx += dx * dx;
-    run.sxy += dx * dy;
-    run.syy += dy * dy;
-    run.sxz += dx * dz;
-    run.syz += dy * dz;
-    run.szz += dz * dz;
-    run.x_min = std::min(run.x_min, x);
-    run.x_max = std::max(run.x_max, x);
-    run.y_min = std::min(run.y_min, y);
-    run.y_max = std::max(run.y_max, y);
+    run.s_x_y += d;
+    run.s_z_xx += Double2{dz, d[0]} * Double2{1.0, d[0]};  // dz * 1 is exact
+    run.s_xy_yy += d * d[1];
+    run.s_xz_yz += d * dz;
+    run.s_zz += dz * dz;
+    run.lo = xy < run.lo ? xy : run.lo;
+    run.hi = run.hi < xy ? xy : run.hi;
   }
-  flush();
+  if (cur != ncells && run.n > 0) add_run(sums[cur], run);
   fit_camera(cam_cols, cam_rows, col_ref, row_ref, grid);
+}
 
-  int valid = 0;
-  double valid_points = 0;
-  for (std::size_t i = 0; i < ncells; ++i) {
-    solve_cell(sums[i], params.min_points_per_cell, grid.cells[i]);
-    if (grid.cells[i].valid) {
-      ++valid;
-      valid_points += grid.cells[i].points;
-      grid.cells[i].area_m2 = cell_area_m2(grid, grid.cells[i]);
-    }
-  }
-  grid.mean_points_per_cell = valid > 0 ? valid_points / valid : 0.0;
-
-  // Neighbour angles over the valid 8-neighbours.
+// Mean angle to the valid 8-neighbours of every valid cell.
+void neighbour_angles(PlaneGrid& grid) {
   for (CellPlane& cell : grid.cells) {
     if (!cell.valid) continue;
     double total = 0;
@@ -342,33 +349,63 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
     cell.valid_neighbors = count;
     cell.neighbor_angle_deg = count > 0 ? total / count : 0.0;
   }
+}
 
-  // Optional second pass: excess kurtosis of the residuals (their mean is
-  // zero for a least-squares plane with intercept, so raw moments suffice).
-  if (params.compute_kurtosis) {
-    std::vector<double> m2(ncells, 0.0), m4(ncells, 0.0);
-    for (const CloudPoint& p : cloud.points) {
-      if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
-      if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.z_m)) continue;
-      const std::size_t i =
-          std::size_t(row_bin[p.row]) * std::size_t(grid.cols) + std::size_t(col_bin[p.col]);
-      const CellPlane& cell = grid.cells[i];
-      if (!cell.valid) continue;
-      const double e = (p.z_m - cell.centroid_z_m) - cell.a * (p.x_m - cell.centroid_x_m) -
-                       cell.b * (p.y_m - cell.centroid_y_m);
-      const double e2 = e * e;
-      m2[i] += e2;
-      m4[i] += e2 * e2;
-    }
-    for (std::size_t i = 0; i < ncells; ++i) {
-      CellPlane& cell = grid.cells[i];
-      if (!cell.valid) continue;
-      const double n = cell.points;
-      const double var = m2[i] / n;
-      if (var > 0) cell.kurtosis = (m4[i] / n) / (var * var) - 3.0;
+// Second pass: excess kurtosis of the residuals (their mean is zero for a
+// least-squares plane with intercept, so raw moments suffice).
+void kurtosis(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
+  const std::size_t ncells = grid.cells.size();
+  b.m2.assign(ncells, 0.0);
+  b.m4.assign(ncells, 0.0);
+  for (const CloudPoint& p : cloud.points) {
+    if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.z_m)) continue;
+    const std::size_t i =
+        std::size_t(b.row_bin[p.row]) * std::size_t(grid.cols) + std::size_t(b.col_bin[p.col]);
+    const CellPlane& cell = grid.cells[i];
+    if (!cell.valid) continue;
+    const double e = (p.z_m - cell.centroid_z_m) - cell.a * (p.x_m - cell.centroid_x_m) -
+                     cell.b * (p.y_m - cell.centroid_y_m);
+    const double e2 = e * e;
+    b.m2[i] += e2;
+    b.m4[i] += e2 * e2;
+  }
+  for (std::size_t i = 0; i < ncells; ++i) {
+    CellPlane& cell = grid.cells[i];
+    if (!cell.valid) continue;
+    const double n = cell.points;
+    const double var = b.m2[i] / n;
+    if (var > 0) cell.kurtosis = (b.m4[i] / n) / (var * var) - 3.0;
+  }
+}
+
+}  // namespace
+
+PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
+                         PlaneGridScratch& scratch) {
+  PlaneGridScratch::Buffers& b = *scratch.buffers_;
+  PlaneGrid grid;
+  init_cells(cloud, params, grid);
+  accumulate(cloud, grid, b);
+  int valid = 0;
+  double valid_points = 0;
+  for (std::size_t i = 0; i < grid.cells.size(); ++i) {
+    solve_cell(b.sums[i], params.min_points_per_cell, grid.cells[i]);
+    if (grid.cells[i].valid) {
+      ++valid;
+      valid_points += grid.cells[i].points;
+      grid.cells[i].area_m2 = cell_area_m2(grid, grid.cells[i]);
     }
   }
+  grid.mean_points_per_cell = valid > 0 ? valid_points / valid : 0.0;
+  neighbour_angles(grid);
+  if (params.compute_kurtosis) kurtosis(cloud, grid, b);
   return grid;
+}
+
+PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params) {
+  PlaneGridScratch scratch;
+  return fit_plane_grid(cloud, params, scratch);
 }
 
 std::optional<std::array<double, 2>> pixel_to_ground_m(const PlaneGrid& grid, double row_px,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -60,9 +61,28 @@ struct PlaneGrid {
   int cell_index_of_pixel(double row_px, double col_px) const;
 };
 
+// fit_plane_grid's scratch memory (per-cell sums, pixel-to-cell tables),
+// kept between calls by its owner (an AnalysisWorkspace holds one). One fit
+// at a time.
+class PlaneGridScratch {
+ public:
+  PlaneGridScratch();
+  PlaneGridScratch(PlaneGridScratch&&) noexcept;
+  PlaneGridScratch& operator=(PlaneGridScratch&&) noexcept;
+  ~PlaneGridScratch();
+  struct Buffers;  // defined in plane_grid.cpp
+
+ private:
+  friend PlaneGrid fit_plane_grid(const PointCloud&, const TerrainParams&, PlaneGridScratch&);
+  std::unique_ptr<Buffers> buffers_;
+};
+
 // Fits every cell in one pass over the points (per-cell shifted sums, then a
 // centred least-squares solve per cell), then the neighbour angles. Never
-// fails: empty or degenerate input gives invalid cells.
+// fails: empty or degenerate input gives invalid cells. The same result
+// with any scratch.
+PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
+                         PlaneGridScratch& scratch);
 PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params);
 
 // Ground x/y (metres, camera frame) seen at an image pixel, including hole

@@ -59,10 +59,14 @@ double border_step_m(const PlaneGrid& grid, const CellPlane& p, const CellPlane&
   return step;
 }
 
+// Over the scratch's vectors, so a reused scratch allocates nothing.
 struct UnionFind {
-  std::vector<int> parent, size;
-  explicit UnionFind(std::size_t n) : parent(n), size(n, 1) {
+  std::vector<int>& parent;
+  std::vector<int>& size;
+  UnionFind(std::size_t n, TraversabilityScratch& s) : parent(s.parent), size(s.size) {
+    parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
+    size.assign(n, 1);
   }
   int find(int i) {
     while (parent[std::size_t(i)] != i) {
@@ -83,7 +87,8 @@ struct UnionFind {
 
 }  // namespace
 
-Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params) {
+Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params,
+                                      TraversabilityScratch& scratch) {
   Traversability t;
   const std::size_t n = grid.cells.size();
   const bool shaped =
@@ -106,7 +111,7 @@ Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams
                       c.neighbor_angle_deg < t.slope_limit_deg;
   }
 
-  UnionFind uf(n);
+  UnionFind uf(n, scratch);
   const int cols = grid.cols;
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < cols; ++c) {
@@ -137,7 +142,8 @@ Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams
     }
 
   // Collect components of acceptable cells (ascending cell order inside each).
-  std::vector<int> root_region(n, -1);
+  std::vector<int>& root_region = scratch.root_region;
+  root_region.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     if (!t.acceptable[i]) continue;
     const std::size_t root = std::size_t(uf.find(int(i)));
@@ -158,6 +164,11 @@ Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams
   }
   t.largest_region = t.regions.empty() ? -1 : 0;
   return t;
+}
+
+Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params) {
+  TraversabilityScratch scratch;
+  return analyze_traversability(grid, params, scratch);
 }
 
 }  // namespace nadir

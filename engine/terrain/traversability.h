@@ -37,10 +37,18 @@ struct Traversability {
   std::vector<DropOff> dropoffs;    // every drop-off, also inside a region
 };
 
+// analyze_traversability's scratch memory (the union-find forest), kept
+// between calls by its owner (an AnalysisWorkspace holds one).
+struct TraversabilityScratch {
+  std::vector<int> parent, size, root_region;
+};
+
 // Acceptable: valid, slope and neighbour angle below the limit, and at least
 // one valid 8-neighbour. Edge between acceptable 4-neighbours: normals within
 // max_normal_difference_deg and border step below max_border_dropoff_m.
 // Regions: union-find over all cells; area = sum of cell area_m2.
+Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params,
+                                      TraversabilityScratch& scratch);
 Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params);
 
 }  // namespace nadir
