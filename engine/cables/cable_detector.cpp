@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <limits>
 #include <numbers>
 
 #include "engine/common/scratch_memory.h"
 #include "engine/common/stopwatch.h"
+#include "engine/common/vector_clones.h"
 
 namespace nadir {
 namespace {
@@ -60,14 +63,17 @@ struct Line {
 
 struct CableScratch::Buffers {
   ScratchArray<float> depth;  // width x height
-  // Three rolling image rows for the Sobel window: heights and, per pixel,
-  // whether the pixel and its left and right neighbours are all points.
-  std::vector<float> h_rows;
+  // Three rolling image rows for the Sobel window: heights, their horizontal
+  // smoothing and, per pixel, whether it and its left and right neighbours
+  // are all points.
+  std::vector<float> h_rows, hs_rows;  // heights, horizontally smoothed heights
   std::vector<std::int32_t> valid3_rows;
-  std::vector<float> g_col, g_row;  // one row of gradients
-  std::vector<std::int32_t> keep;   // one row: edge or not
+  std::vector<float> vertical, g_col, g_row;  // one row: vertical sums, gradients
+  std::vector<std::int32_t> keep;             // one row: edge or not
   Edges edges;
   std::vector<int> rho_index;                                // per edge, for one angle
+  std::vector<float> cos_sin;                                // per angle
+  double table_step_deg = 0;                                 // the angle step cos_sin was made for
   std::vector<std::uint32_t> partial, plain, score;          // one accumulator row
   std::vector<std::pair<std::uint32_t, std::size_t>> cells;  // (score, cell) above min_votes
   std::vector<Line> examined;
@@ -89,9 +95,88 @@ double focal_px(const DepthImage& img) {
   return std::isfinite(f) && f > 0 ? f : 0.0;
 }
 
+// Whether a sum of `count` positive floats, each in [z_min, z_max], is exact
+// in double whatever the order: every such float is a whole multiple of the
+// ulp of z_min, so every partial sum is too, and doubles hold such multiples
+// exactly up to 2^53 of them. Then the sum of any grouping equals the plain
+// left-to-right sum bit for bit.
+bool sum_is_exact(std::size_t count, float z_min, float z_max) {
+  if (count == 0) return true;
+  const int ulp_exponent = std::max(std::ilogb(z_min) - 23, -149);
+  const double limit = std::ldexp(1.0, 53 + ulp_exponent);
+  return double(count) * double(z_max) * (1 + 1e-9) <= limit;
+}
+
 // Scatters the points' z into the depth image (the first point of a pixel
-// wins) and takes their mean in point order. The same pass gathers the
-// focal length's sums over every 7th point (see focal_px).
+// wins), in point order; returns false when the mean cannot be taken from
+// the two interleaved partial sums exactly (see sum_is_exact).
+bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
+  const std::size_t w = std::size_t(img.width);
+  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
+  const std::size_t np = cloud.points.size();
+  const CloudPoint* points = cloud.points.data();
+  const int width = img.width, height = img.height;
+  double sum0 = 0, sum1 = 0;  // two chains, so the adds do not wait on each other
+  std::size_t count = 0, next_focal = 0;
+  double focal_uu = 0, focal_ux = 0;
+  float z_min = std::numeric_limits<float>::max(), z_max = 0;
+  const auto visit = [&](std::size_t k, double& sum) {
+    const CloudPoint& pt = points[k];
+    if (k == next_focal) {
+      next_focal += kFocalStride;
+      if (std::isfinite(pt.z_m) && pt.z_m > 0 && std::isfinite(pt.x_m) && std::isfinite(pt.y_m)) {
+        const double u = pt.col - cx, v = pt.row - cy;
+        focal_uu += u * u + v * v;
+        focal_ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
+      }
+    }
+    if (pt.row >= height || pt.col >= width) return;
+    const float zv = pt.z_m;
+    if (!(zv > 0 && zv <= std::numeric_limits<float>::max())) return;  // NaN, inf, <= 0
+    float& slot = z[std::size_t(pt.row) * w + pt.col];
+    if (slot == slot) return;  // a duplicate pixel: keep the first
+    slot = zv;
+    sum += zv;
+    ++count;
+    z_min = std::min(z_min, zv);
+    z_max = std::max(z_max, zv);
+  };
+  std::size_t k = 0;
+  for (; k + 2 <= np; k += 2) {
+    visit(k, sum0);
+    visit(k + 1, sum1);
+  }
+  if (k < np) visit(k, sum0);
+  img.focal_uu = focal_uu;
+  img.focal_ux = focal_ux;
+  const std::size_t n = w * std::size_t(img.height);
+  img.holes = int(n - count);
+  img.mean_z = count > 0 ? (sum0 + sum1) / double(count) : 0.0;
+  return sum_is_exact(count, z_min, z_max);
+}
+
+// The mean in the order the points come (for clouds whose sum is not exact
+// in any order: z spanning many orders of magnitude).
+double sequential_mean_z(const PointCloud& cloud, float* z, std::size_t n) {
+  std::memset(static_cast<void*>(z), 0xff, n * sizeof(float));
+  const std::size_t w = std::size_t(cloud.width);
+  double z_sum = 0;
+  std::size_t count = 0;
+  for (const CloudPoint& pt : cloud.points) {
+    if (pt.row >= cloud.height || pt.col >= cloud.width) continue;
+    if (!std::isfinite(pt.z_m) || pt.z_m <= 0) continue;
+    float& slot = z[std::size_t(pt.row) * w + pt.col];
+    if (slot == slot) continue;
+    slot = pt.z_m;
+    z_sum += pt.z_m;
+    ++count;
+  }
+  return count > 0 ? z_sum / double(count) : 0.0;
+}
+
+// The depth image of the cloud and the mean of its z, taken as the sum in
+// point order over the count. The same pass gathers the focal length's sums
+// over every 7th point (see focal_px).
 DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer) {
   DepthImage img;
   img.width = cloud.width;
@@ -99,40 +184,17 @@ DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer
   const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
   float* z = buffer.fill_bytes(n, 0xff);  // all bits set: a NaN
   img.z = z;
-  double z_sum = 0;
-  std::size_t count = 0;
-  const std::size_t w = std::size_t(img.width);
-  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
-  const std::size_t np = cloud.points.size();
-  const CloudPoint* points = cloud.points.data();
-  for (std::size_t k = 0, next_focal = 0; k < np; ++k) {
-    const CloudPoint& pt = points[k];
-    if (k == next_focal) {
-      next_focal += kFocalStride;
-      if (std::isfinite(pt.z_m) && pt.z_m > 0 && std::isfinite(pt.x_m) && std::isfinite(pt.y_m)) {
-        const double u = pt.col - cx, v = pt.row - cy;
-        img.focal_uu += u * u + v * v;
-        img.focal_ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
-      }
-    }
-    if (pt.row >= img.height || pt.col >= img.width) continue;
-    if (!std::isfinite(pt.z_m) || pt.z_m <= 0) continue;
-    float& slot = z[std::size_t(pt.row) * w + pt.col];
-    if (slot == slot) continue;  // a duplicate pixel: keep the first
-    slot = pt.z_m;
-    z_sum += pt.z_m;
-    ++count;
-  }
-  img.holes = int(n - count);
-  img.mean_z = count > 0 ? z_sum / double(count) : 0.0;
+  if (!scatter_depth(cloud, z, img)) img.mean_z = sequential_mean_z(cloud, z, n);
   return img;
 }
 
 // Heights of image row i, h = (mean z - z) * scale clamped from below (NaN
-// at holes, never read there: an edge's whole window is points), and
+// at holes, never read there: an edge's whole window is points), their
+// horizontal Sobel smoothing hs[j] = h[j-1] + 2 h[j] + h[j+1], and
 // valid3[j] = -1 when pixels j-1, j, j+1 are points, else 0.
+NADIR_VECTOR_CLONES
 void height_row(const DepthImage& img, int i, const CableParams& p, float* __restrict h,
-                std::int32_t* __restrict valid3) {
+                float* __restrict hs, std::int32_t* __restrict valid3) {
   const int w = img.width;
   const float* __restrict z = img.z + std::size_t(i) * std::size_t(w);
   const double mean = img.mean_z, scale = p.height_scale, clamp = p.height_clamp;
@@ -141,22 +203,28 @@ void height_row(const DepthImage& img, int i, const CableParams& p, float* __res
     h[j] = float(hv < clamp ? clamp : hv);  // std::max(hv, clamp)
   }
   valid3[0] = valid3[w - 1] = 0;
-  for (int j = 1; j + 1 < w; ++j)
+  for (int j = 1; j + 1 < w; ++j) {
+    hs[j] = h[j - 1] + 2 * h[j] + h[j + 1];
     valid3[j] = -std::int32_t((z[j - 1] == z[j - 1]) & (z[j] == z[j]) & (z[j + 1] == z[j + 1]));
+  }
 }
 
-// One row of the Sobel operator: gradients, and keep[j] = -1 where the
-// pixel's window is all points and |g_col| + |g_row| is not at most the
-// threshold (so a NaN height counts, as it always did). Whether any is kept.
+// One row of the Sobel operator, in the association the plain 3x3 form has:
+// g_col[j] = v[j+1] - v[j-1] with v = up + 2 mid + dn, g_row[j] = hs_dn[j]
+// - hs_up[j]. keep[j] = -1 where the pixel's window is all points and
+// |g_col| + |g_row| is not at most the threshold (so a NaN height counts, as
+// it always did). Whether any is kept.
+NADIR_VECTOR_CLONES
 bool sobel_row(const float* __restrict up, const float* __restrict mid, const float* __restrict dn,
+               const float* __restrict hs_up, const float* __restrict hs_dn,
                const std::int32_t* __restrict vu, const std::int32_t* __restrict vm,
-               const std::int32_t* __restrict vd, int w, float thr, float* __restrict gcs,
-               float* __restrict grs, std::int32_t* __restrict keep) {
+               const std::int32_t* __restrict vd, int w, float thr, float* __restrict v,
+               float* __restrict gcs, float* __restrict grs, std::int32_t* __restrict keep) {
+  for (int j = 0; j < w; ++j) v[j] = up[j] + 2 * mid[j] + dn[j];
   std::int32_t any = 0;
   for (int j = 1; j + 1 < w; ++j) {
-    const float gc =
-        (up[j + 1] + 2 * mid[j + 1] + dn[j + 1]) - (up[j - 1] + 2 * mid[j - 1] + dn[j - 1]);
-    const float gr = (dn[j - 1] + 2 * dn[j] + dn[j + 1]) - (up[j - 1] + 2 * up[j] + up[j + 1]);
+    const float gc = v[j + 1] - v[j - 1];
+    const float gr = hs_dn[j] - hs_up[j];
     gcs[j] = gc;
     grs[j] = gr;
     const float m = std::abs(gc) + std::abs(gr);
@@ -182,27 +250,29 @@ void sobel_edges(const DepthImage& img, const CableParams& p, CableScratch::Buff
   if (w < 3 || hgt < 3) return;
   const std::size_t ws = std::size_t(w);
   b.h_rows.resize(3 * ws);
+  b.hs_rows.resize(3 * ws);
   b.valid3_rows.resize(3 * ws);
+  b.vertical.resize(ws);
   b.g_col.resize(ws);
   b.g_row.resize(ws);
   b.keep.resize(ws);
-  const auto h_of = [&](int i) { return &b.h_rows[std::size_t(i % 3) * ws]; };
-  const auto v_of = [&](int i) { return &b.valid3_rows[std::size_t(i % 3) * ws]; };
-  height_row(img, 0, p, h_of(0), v_of(0));
-  height_row(img, 1, p, h_of(1), v_of(1));
+  const auto slot = [&](int i) { return std::size_t(i % 3) * ws; };
+  const auto make_row = [&](int i) {
+    height_row(img, i, p, &b.h_rows[slot(i)], &b.hs_rows[slot(i)], &b.valid3_rows[slot(i)]);
+  };
+  make_row(0);
+  make_row(1);
   const float thr = float(p.sobel_threshold);
   for (int i = 1; i + 1 < hgt; ++i) {
-    height_row(img, i + 1, p, h_of(i + 1), v_of(i + 1));
-    const float* up = h_of(i - 1);
-    const float* mid = h_of(i);
-    const float* dn = h_of(i + 1);
-    const std::int32_t* vu = v_of(i - 1);
-    const std::int32_t* vm = v_of(i);
-    const std::int32_t* vd = v_of(i + 1);
-    float* gcs = b.g_col.data();
-    float* grs = b.g_row.data();
-    std::int32_t* keep = b.keep.data();
-    const bool any = sobel_row(up, mid, dn, vu, vm, vd, w, thr, gcs, grs, keep);
+    make_row(i + 1);
+    const std::size_t u = slot(i - 1), m = slot(i), d = slot(i + 1);
+    const bool any =
+        sobel_row(&b.h_rows[u], &b.h_rows[m], &b.h_rows[d], &b.hs_rows[u], &b.hs_rows[d],
+                  &b.valid3_rows[u], &b.valid3_rows[m], &b.valid3_rows[d], w, thr,
+                  b.vertical.data(), b.g_col.data(), b.g_row.data(), b.keep.data());
+    const float* gcs = b.g_col.data();
+    const float* grs = b.g_row.data();
+    const std::int32_t* keep = b.keep.data();
     if (!any) continue;
     const float* z = img.z + std::size_t(i) * ws;
     for (int j = 1; j + 1 < w; ++j) {
@@ -268,6 +338,26 @@ Accumulator accumulator_for(int width, int height, const CableParams& p) {
   return acc;
 }
 
+// cos and sin (as floats) of every accumulator angle, kept while the angles
+// stay the same.
+void angle_table(const Accumulator& acc, CableScratch::Buffers& b) {
+  if (b.table_step_deg == acc.theta_step_deg && b.cos_sin.size() == 2 * std::size_t(acc.n_theta))
+    return;
+  b.table_step_deg = acc.theta_step_deg;
+  b.cos_sin.resize(2 * std::size_t(acc.n_theta));
+  for (int t = 0; t < acc.n_theta; ++t) {
+    b.cos_sin[2 * std::size_t(t)] = float(std::cos(t * acc.theta_step_deg * kDegToRad));
+    b.cos_sin[2 * std::size_t(t) + 1] = float(std::sin(t * acc.theta_step_deg * kDegToRad));
+  }
+}
+
+// The fine rho bin of every edge pixel at one angle.
+NADIR_VECTOR_CLONES
+void rho_indices(const float* __restrict col, const float* __restrict row, std::size_t n, float c,
+                 float s, float offset, float inv_bin, int* __restrict idx) {
+  for (std::size_t k = 0; k < n; ++k) idx[k] = int((col[k] * c + row[k] * s + offset) * inv_bin);
+}
+
 // Votes every edge pixel at every angle and collects (score, cell) for the
 // cells scoring above min_votes, in cell order. A row whose fullest fine bin
 // times the window cannot pass min_votes is not scored at all.
@@ -287,11 +377,11 @@ void vote(const Edges& e, const Accumulator& acc, std::uint32_t min_votes,
   const float* __restrict row = e.row.data();
   const float inv_bin = float(1.0 / acc.rho_bin_px), offset = float(acc.rho_offset_px);
   const std::size_t window = std::size_t(acc.window);
+  angle_table(acc, b);
   for (int t = 0; t < acc.n_theta; ++t) {
-    const float c = float(std::cos(t * acc.theta_step_deg * kDegToRad));
-    const float s = float(std::sin(t * acc.theta_step_deg * kDegToRad));
+    const float c = b.cos_sin[2 * std::size_t(t)], s = b.cos_sin[2 * std::size_t(t) + 1];
     // Two passes: the index computation vectorises, the scatter cannot.
-    for (std::size_t k = 0; k < n; ++k) idx[k] = int((col[k] * c + row[k] * s + offset) * inv_bin);
+    rho_indices(col, row, n, c, s, offset, inv_bin, idx);
     // Neighbouring edge pixels often share a bin: four histograms keep the
     // increments independent of each other.
     std::fill(h4, h4 + 4 * n_rho, 0u);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/common/vector_clones.h"
 #include "engine/terrain/cell_geometry.h"
 
 namespace nadir {
@@ -273,6 +274,7 @@ void add_run(CellSums& s, const CellSums& run) {
 // The single pass. Points of one cell usually come in runs (a cell row of
 // pixels), so sums are kept in locals for the current run and added to the
 // cell when the run ends: the hot loop then never round-trips memory.
+NADIR_VECTOR_CLONES
 void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
   const std::size_t ncells = grid.cells.size();
   bin_lookup(grid.height_px, grid.rows, b.row_bin);
