@@ -1,157 +1,276 @@
-// Benchmarks of the site analysis on a dense 640x480 cloud, against the
-// thesis' own loop structure (every cell scans every point; merges relabel
-// the whole grid) run in the same process as the baseline.
+// The whole site analysis of a dense 640x480 cloud (planes, traversability,
+// cables, site) in the two regimes a capture meets, each against the thesis'
+// loop structure (tests/bench/thesis_analysis.*) measured in the same run:
+//   warm  -- a reused AnalysisWorkspace, as the mission analyses capture
+//            after capture;
+//   cold  -- a fresh process per analysis, as `nadir-cli analyze` runs: the
+//            benchmark spawns nadir-cli (its timings_ms) and itself in a
+//            child mode that loads the file and analyses it once.
+// Times are CPU times of the analysing thread (the analysis has one), the
+// steadier figure on a shared machine; medians over iterations.
 #include <benchmark/benchmark.h>
+#include <time.h>
+#include <unistd.h>
 
-#include <Eigen/Dense>
-#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "engine/analysis/site_analysis.h"
+#include "engine/cloud/cloud_file.h"
+#include "tests/bench/thesis_analysis.h"
 #include "tests/support/synthetic_cloud.h"
 
 namespace {
 
 using namespace nadir;
 
+// The scene of the README's figures: a pallet-like platform and a cable.
+PointCloud make_dense_cloud() {
+  testing::SyntheticScene scene;
+  scene.ground_height_m = testing::platform(-0.3, -0.2, 0.2, 0.25, 0.12);
+  scene.cables.push_back({.center_x_m = 0.1, .orientation_deg = 70, .height_m = 0.4});
+  scene.z_noise_m = 0.002;
+  return testing::make_synthetic_cloud(scene);
+}
+
 const PointCloud& dense_cloud() {
-  static const PointCloud cloud = [] {
-    testing::SyntheticScene scene;
-    scene.ground_height_m = testing::platform(-0.3, -0.2, 0.2, 0.25, 0.12);
-    scene.cables.push_back({.center_x_m = 0.1, .orientation_deg = 70, .height_m = 0.4});
-    scene.z_noise_m = 0.002;
-    return testing::make_synthetic_cloud(scene);
-  }();
+  static const PointCloud cloud = make_dense_cloud();
   return cloud;
 }
 
-// --- The thesis' structure, kept only as the baseline. ---------------------
-struct ThesisPlane {
-  bool valid = false;
-  double a = 0, b = 0, c = 0;
-};
-
-ThesisPlane thesis_fit(const PointCloud& cloud, int col0, int col1, int row0, int row1) {
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  int count = 0;
-  for (const CloudPoint& p : cloud.points) {  // every point, for every cell
-    if (p.col < col0 || p.col > col1 || p.row < row0 || p.row > row1) continue;
-    const Eigen::Vector3d q(p.x_m, p.y_m, 1.0);
-    m += q * q.transpose();
-    v += q * double(p.z_m);
-    ++count;
-  }
-  if (count < 4) return {};
-  const Eigen::Vector3d s = m.ldlt().solve(v);
-  return {true, s[0], s[1], s[2]};
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
-std::vector<ThesisPlane> thesis_planes(const PointCloud& cloud, int rows, int cols) {
-  std::vector<ThesisPlane> planes(std::size_t(rows * cols));
-  const double dx = double(cloud.width) / cols, dy = double(cloud.height) / rows;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      const int x0 = int(c * dx), y0 = int(r * dy);
-      planes[std::size_t(r * cols + c)] = thesis_fit(cloud, x0, int(x0 + dx), y0, int(y0 + dy));
-    }
-  return planes;
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Labels by scanning the grid; a merge relabels every cell of one subgraph.
-std::vector<int> thesis_components(const std::vector<ThesisPlane>& planes, int rows, int cols) {
-  std::vector<int> label(planes.size(), 0);
-  int next = 1;
-  auto ok = [&](int i) { return planes[std::size_t(i)].valid && std::abs(planes[std::size_t(i)].a) < 0.2; };
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      const int p = r * cols + c;
-      if (!ok(p)) continue;
-      if (!label[std::size_t(p)]) label[std::size_t(p)] = next++;
-      if (c + 1 < cols && ok(p + 1)) {
-        const int j = label[std::size_t(p + 1)], i = label[std::size_t(p)];
-        if (!j) label[std::size_t(p + 1)] = i;
-        else if (j != i)
-          for (int& l : label)
-            if (l == i) l = j;
-      }
-      if (r + 1 < rows && ok(p + cols)) label[std::size_t(p + cols)] = label[std::size_t(p)];
-    }
-  return label;
+// Median CPU ms per benchmark, for the summary.
+std::map<std::string, double>& medians() {
+  static std::map<std::string, double> m;
+  return m;
 }
 
-void BM_ThesisBaseline_PlanesAndRegions(benchmark::State& state) {
-  const PointCloud& cloud = dense_cloud();
+template <typename Body>
+void measure(benchmark::State& state, const std::string& name, Body body) {
+  std::vector<double> cpu;
   for (auto _ : state) {
-    auto planes = thesis_planes(cloud, 30, 30);
-    benchmark::DoNotOptimize(thesis_components(planes, 30, 30));
+    const double t0 = thread_cpu_ms();
+    body();
+    cpu.push_back(thread_cpu_ms() - t0);
   }
+  medians()[name] = median(cpu);
+  state.counters["median_cpu_ms"] = medians()[name];
 }
-BENCHMARK(BM_ThesisBaseline_PlanesAndRegions)->Unit(benchmark::kMillisecond);
 
-// --- Nadir. ------------------------------------------------------------------
-void BM_Planes(benchmark::State& state) {
+// --- Baseline: the thesis' loop structure. ---------------------------------
+void BM_Thesis_WholeAnalysis(benchmark::State& state) {
+  std::vector<bench::ThesisPoint> points = bench::thesis_points(dense_cloud());
+  measure(state, "thesis_whole",
+          [&] { benchmark::DoNotOptimize(bench::thesis_whole_analysis(points, 640, 480)); });
+}
+BENCHMARK(BM_Thesis_WholeAnalysis)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Thesis_PlanesAndRegions(benchmark::State& state) {
+  const std::vector<bench::ThesisPoint> points = bench::thesis_points(dense_cloud());
+  measure(state, "thesis_planes_regions",
+          [&] { benchmark::DoNotOptimize(bench::thesis_planes_and_regions(points, 640, 480)); });
+}
+BENCHMARK(BM_Thesis_PlanesAndRegions)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Thesis_LineDetect(benchmark::State& state) {
+  std::vector<bench::ThesisPoint> points = bench::thesis_points(dense_cloud());
+  measure(state, "thesis_lines",
+          [&] { benchmark::DoNotOptimize(bench::thesis_line_detect(points)); });
+}
+BENCHMARK(BM_Thesis_LineDetect)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// --- Nadir, warm: one workspace for every call. ------------------------------
+void BM_Warm_WholeAnalysis(benchmark::State& state) {
   const AnalysisParams params;
-  for (auto _ : state) benchmark::DoNotOptimize(fit_plane_grid(dense_cloud(), params.terrain));
+  AnalysisWorkspace ws;
+  analyze_cloud(dense_cloud(), params, &ws);  // the first capture of a mission
+  measure(state, "warm_whole",
+          [&] { benchmark::DoNotOptimize(analyze_cloud(dense_cloud(), params, &ws)); });
 }
-BENCHMARK(BM_Planes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Warm_WholeAnalysis)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-void BM_PlanesAndRegions(benchmark::State& state) {
+void BM_Warm_Planes(benchmark::State& state) {
   const AnalysisParams params;
-  for (auto _ : state) {
-    const PlaneGrid grid = fit_plane_grid(dense_cloud(), params.terrain);
-    benchmark::DoNotOptimize(analyze_traversability(grid, params.terrain));
-  }
+  PlaneGridScratch scratch;
+  measure(state, "warm_planes", [&] {
+    benchmark::DoNotOptimize(fit_plane_grid(dense_cloud(), params.terrain, scratch));
+  });
 }
-BENCHMARK(BM_PlanesAndRegions)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Warm_Planes)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-void BM_Traversability(benchmark::State& state) {
+void BM_Warm_Cables(benchmark::State& state) {
+  const AnalysisParams params;
+  CableScratch scratch;
+  measure(state, "warm_cables",
+          [&] { benchmark::DoNotOptimize(detect_cables(dense_cloud(), params.cables, scratch)); });
+}
+BENCHMARK(BM_Warm_Cables)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+
+void BM_Warm_Traversability(benchmark::State& state) {
   const AnalysisParams params;
   const PlaneGrid grid = fit_plane_grid(dense_cloud(), params.terrain);
-  for (auto _ : state) benchmark::DoNotOptimize(analyze_traversability(grid, params.terrain));
+  TraversabilityScratch scratch;
+  measure(state, "warm_traversability",
+          [&] { benchmark::DoNotOptimize(analyze_traversability(grid, params.terrain, scratch)); });
 }
-BENCHMARK(BM_Traversability)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Warm_Traversability)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-void BM_Cables(benchmark::State& state) {
+void BM_Warm_Site(benchmark::State& state) {
   const AnalysisParams params;
-  for (auto _ : state) benchmark::DoNotOptimize(detect_cables(dense_cloud(), params.cables));
+  const SiteAnalysis a = analyze_cloud(dense_cloud(), params);
+  const std::vector<GroundPoint> hazards = cable_hazards(a.grid, a.cables.cables);
+  measure(state, "warm_site",
+          [&] { benchmark::DoNotOptimize(recommend_site(a.grid, a.traversability, hazards)); });
 }
-BENCHMARK(BM_Cables)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-void BM_WholeAnalysis(benchmark::State& state) {
+// --- Nadir without a workspace: fresh scratch memory every call. -------------
+void BM_FreshMemory_WholeAnalysis(benchmark::State& state) {
   const AnalysisParams params;
-  for (auto _ : state) benchmark::DoNotOptimize(analyze_cloud(dense_cloud(), params));
+  measure(state, "fresh_memory_whole",
+          [&] { benchmark::DoNotOptimize(analyze_cloud(dense_cloud(), params)); });
 }
-BENCHMARK(BM_WholeAnalysis)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FreshMemory_WholeAnalysis)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
-// Prints the speed-up of Nadir's planes+regions over the thesis' structure,
-// both measured here and now.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.benchmark_name() == "BM_ThesisBaseline_PlanesAndRegions") baseline_ = run.GetAdjustedRealTime();
-      if (run.benchmark_name() == "BM_PlanesAndRegions") nadir_ = run.GetAdjustedRealTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    if (baseline_ > 0 && nadir_ > 0)
-      std::printf("planes + regions: Nadir %.2f ms, thesis structure %.1f ms: %.0fx faster\n", nadir_,
-                  baseline_, baseline_ / nadir_);
-  }
+// --- Cold: a fresh process per analysis. -------------------------------------
+constexpr int kColdRuns = 7;
+constexpr int kColdThesisRuns = 3;
 
- private:
-  double baseline_ = 0, nadir_ = 0;
+// The child: load the file, analyse it once, print the analysis' CPU ms.
+int run_cold_child(const std::string& mode, const std::string& path) {
+  auto loaded = load_cloud(path);
+  if (!loaded) {
+    std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
+    return 1;
+  }
+  const PointCloud& cloud = loaded->cloud;
+  double ms = 0;
+  if (mode == "thesis") {
+    std::vector<bench::ThesisPoint> points = bench::thesis_points(cloud);
+    const double t0 = thread_cpu_ms();
+    benchmark::DoNotOptimize(bench::thesis_whole_analysis(points, cloud.width, cloud.height));
+    ms = thread_cpu_ms() - t0;
+  } else {
+    const SiteAnalysis a = analyze_cloud(cloud, AnalysisParams{});
+    ms = a.timings.total_cpu_ms;
+  }
+  std::printf("%.4f\n", ms);
+  return 0;
+}
+
+// Runs `command` and returns its standard output ("" on failure).
+std::string run_and_read(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  return pclose(pipe) == 0 ? out : std::string();
+}
+
+struct ColdFigures {
+  double cli_total_ms = 0, cli_total_cpu_ms = 0, cli_load_ms = 0;  // nadir-cli's timings_ms
+  double child_ms = 0, thesis_child_ms = 0;  // this benchmark's child mode, analysis CPU ms
+  bool ok = false;
 };
+
+ColdFigures measure_cold(const std::string& self) {
+  ColdFigures f;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("nadir_bench_analysis_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "dense_640x480.ply").string();
+  if (!save_cloud(file, dense_cloud())) return f;
+  std::vector<double> total, cpu, load, child, thesis;
+  const std::string cli = std::string(NADIR_BIN_DIR) + "/nadir-cli";
+  for (int k = 0; k < kColdRuns; ++k) {
+    const std::string json = run_and_read(cli + " analyze '" + file + "' --json - 2>/dev/null");
+    if (!json.empty()) {
+      const auto j = nlohmann::json::parse(json, nullptr, false);
+      if (j.is_object() && j.contains("timings_ms")) {
+        total.push_back(j["timings_ms"].value("total", 0.0));
+        cpu.push_back(j["timings_ms"].value("total_cpu", 0.0));
+        load.push_back(j["timings_ms"].value("load", 0.0));
+      }
+    }
+    const std::string out = run_and_read("'" + self + "' --cold-child=nadir '" + file + "'");
+    if (!out.empty()) child.push_back(std::atof(out.c_str()));
+  }
+  for (int k = 0; k < kColdThesisRuns; ++k) {
+    const std::string out = run_and_read("'" + self + "' --cold-child=thesis '" + file + "'");
+    if (!out.empty()) thesis.push_back(std::atof(out.c_str()));
+  }
+  std::filesystem::remove_all(dir);
+  f.cli_total_ms = median(total);
+  f.cli_total_cpu_ms = median(cpu);
+  f.cli_load_ms = median(load);
+  f.child_ms = median(child);
+  f.thesis_child_ms = median(thesis);
+  f.ok = !total.empty() && !child.empty() && !thesis.empty();
+  return f;
+}
+
+double ratio(double baseline, double x) { return x > 0 ? baseline / x : 0.0; }
+
+void print_summary(const ColdFigures& cold) {
+  auto& m = medians();
+  std::printf("\nwhole analysis of a dense 640x480 cloud, CPU ms (medians, same run)\n");
+  std::printf("%-44s %10s %12s %10s\n", "regime", "Nadir", "thesis", "x faster");
+  std::printf("%-44s %10.2f %12.1f %10.0f\n", "warm: reused workspace", m["warm_whole"],
+              m["thesis_whole"], ratio(m["thesis_whole"], m["warm_whole"]));
+  std::printf("%-44s %10.2f %12s %10.0f\n", "in process, fresh scratch memory each call",
+              m["fresh_memory_whole"], "", ratio(m["thesis_whole"], m["fresh_memory_whole"]));
+  if (cold.ok) {
+    std::printf("%-44s %10.2f %12.1f %10.0f\n", "cold: fresh process (this benchmark's child)",
+                cold.child_ms, cold.thesis_child_ms, ratio(cold.thesis_child_ms, cold.child_ms));
+    std::printf("%-44s %10.2f %12s %10s\n", "cold: nadir-cli analyze, timings_ms.total_cpu",
+                cold.cli_total_cpu_ms, "", "");
+    std::printf("%-44s %10.2f %12s %10s\n", "cold: nadir-cli analyze, timings_ms.total (wall)",
+                cold.cli_total_ms, "", "");
+    std::printf("%-44s %10.2f %12s %10s\n", "cold: nadir-cli analyze, timings_ms.load (wall)",
+                cold.cli_load_ms, "", "");
+  } else {
+    std::printf("cold runs failed (is %s/nadir-cli built?)\n", NADIR_BIN_DIR);
+  }
+  std::printf("warm stages: planes %.2f, cables %.2f, traversability %.3f, site %.3f\n",
+              m["warm_planes"], m["warm_cables"], m["warm_traversability"], m["warm_site"]);
+  std::printf("planes + regions: Nadir warm %.2f ms (planes + traversability), thesis %.1f ms\n",
+              m["warm_planes"] + m["warm_traversability"], m["thesis_planes_regions"]);
+  std::printf("cables: Nadir warm %.2f ms, thesis' LineDetect %.1f ms\n", m["warm_cables"],
+              m["thesis_lines"]);
+  std::printf("targets: warm <= 2 ms, cold nadir-cli total <= 5 ms, >= 100x the thesis\n");
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int k = 1; k + 1 < argc; ++k) {
+    const std::string a = argv[k];
+    if (a.rfind("--cold-child=", 0) == 0) return run_cold_child(a.substr(13), argv[k + 1]);
+  }
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  const ColdFigures cold = measure_cold(std::filesystem::canonical("/proc/self/exe").string());
+  print_summary(cold);
   benchmark::Shutdown();
   return 0;
 }
