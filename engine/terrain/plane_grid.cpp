@@ -5,7 +5,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -17,22 +19,25 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// Two doubles in one SSE register (GCC/Clang vector extension): each lane
-// rounds exactly as the scalar operation would, so the sums stay the same
-// bits as a scalar loop while taking half the instructions.
-typedef double Double2 __attribute__((vector_size(16)));
+// Four doubles in one AVX register, two SSE registers on the base
+// instruction set (GCC/Clang vector extension): each lane rounds exactly as
+// the scalar operation would, so the sums stay the same bits as a scalar loop
+// while taking a fraction of the instructions.
+typedef double Double4 __attribute__((vector_size(32), aligned(32)));
+typedef float Float4 __attribute__((vector_size(16)));
+typedef long long Int4 __attribute__((vector_size(32), aligned(32)));
 
 // Sums of one cell's points, shifted by the cell's first point so the moments
 // stay well-conditioned however far the cloud is from the camera origin.
-struct CellSums {
+// Lanes are x, y, z and one unused. Aligned for AVX whatever the
+// instruction set this file is compiled for (the AVX2 clone assumes it).
+struct alignas(32) CellSums {
   std::int64_t n = 0;
-  double x0 = 0, y0 = 0, z0 = 0;  // the shift
-  Double2 s_x_y{0, 0};            // sx, sy
-  Double2 s_z_xx{0, 0};           // sz, sxx
-  Double2 s_xy_yy{0, 0};          // sxy, syy
-  Double2 s_xz_yz{0, 0};          // sxz, syz
-  double s_zz = 0;
-  Double2 lo{0, 0}, hi{0, 0};  // x_min, y_min and x_max, y_max
+  Double4 ref{0, 0, 0, 0};                 // the shift x0, y0, z0
+  Double4 s_lin{0, 0, 0, 0};               // sx, sy, sz
+  Double4 s_sq{0, 0, 0, 0};                // sxx, syy, szz
+  Double4 s_cross{0, 0, 0, 0};             // sxy, sxz, syz
+  Double4 lo{0, 0, 0, 0}, hi{0, 0, 0, 0};  // bounding box: x_min, y_min; x_max, y_max
 };
 
 // Least-squares line u = k * (t - t_ref) + m over (t, u) pairs, for the
@@ -84,12 +89,13 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   cell.points = int(s.n);
   if (s.n < std::max(min_points, 3)) return;
   const double n = double(s.n);
-  const double sx = s.s_x_y[0], sy = s.s_x_y[1], sz = s.s_z_xx[0], sxx = s.s_z_xx[1];
-  const double sxy = s.s_xy_yy[0], syy = s.s_xy_yy[1], sxz = s.s_xz_yz[0], syz = s.s_xz_yz[1];
+  const double sx = s.s_lin[0], sy = s.s_lin[1], sz = s.s_lin[2];
+  const double sxx = s.s_sq[0], syy = s.s_sq[1], szz = s.s_sq[2];
+  const double sxy = s.s_cross[0], sxz = s.s_cross[1], syz = s.s_cross[2];
   const double mx = sx / n, my = sy / n, mz = sz / n;
   // Centred second moments.
   const double cxx = sxx - n * mx * mx, cxy = sxy - n * mx * my, cyy = syy - n * my * my;
-  const double cxz = sxz - n * mx * mz, cyz = syz - n * my * mz, czz = s.s_zz - n * mz * mz;
+  const double cxz = sxz - n * mx * mz, cyz = syz - n * my * mz, czz = szz - n * mz * mz;
 
   // Points on a line (or one spot) do not define a plane: the x/y scatter
   // must have two clearly non-zero principal axes.
@@ -110,9 +116,9 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   const double a = sol[0], b = sol[1];
   if (!std::isfinite(a) || !std::isfinite(b)) return;
 
-  cell.centroid_x_m = s.x0 + mx;
-  cell.centroid_y_m = s.y0 + my;
-  cell.centroid_z_m = s.z0 + mz;
+  cell.centroid_x_m = s.ref[0] + mx;
+  cell.centroid_y_m = s.ref[1] + my;
+  cell.centroid_z_m = s.ref[2] + mz;
   cell.a = a;
   cell.b = b;
   cell.c = cell.centroid_z_m - a * cell.centroid_x_m - b * cell.centroid_y_m;
@@ -262,18 +268,37 @@ void init_cells(const PointCloud& cloud, const TerrainParams& params, PlaneGrid&
 
 void add_run(CellSums& s, const CellSums& run) {
   s.n += run.n;
-  s.s_x_y += run.s_x_y;
-  s.s_z_xx += run.s_z_xx;
-  s.s_xy_yy += run.s_xy_yy;
-  s.s_xz_yz += run.s_xz_yz;
-  s.s_zz += run.s_zz;
+  s.s_lin += run.s_lin;
+  s.s_sq += run.s_sq;
+  s.s_cross += run.s_cross;
   s.lo = run.lo < s.lo ? run.lo : s.lo;  // std::min(s.lo, run.lo) per lane
   s.hi = s.hi < run.hi ? run.hi : s.hi;  // std::max(s.hi, run.hi) per lane
 }
 
+// The point's first 16 bytes are x, y, z and the disparity (read as one).
+static_assert(offsetof(CloudPoint, y_m) == 4 && offsetof(CloudPoint, z_m) == 8 &&
+              offsetof(CloudPoint, disparity_px) == 12);
+
+// Adds point v (x, y, z, 0) to a run's sums.
+#define NADIR_ADD_POINT(run, v)                                                            \
+  do {                                                                                     \
+    const Double4 d_ = (v) - (run).ref;                                                    \
+    ++(run).n;                                                                             \
+    (run).s_lin += d_;                                                                     \
+    (run).s_sq += d_ * d_;                                                                 \
+    (run).s_cross +=                                                                       \
+        __builtin_shuffle(d_, Int4{0, 0, 1, 3}) * __builtin_shuffle(d_, Int4{1, 2, 2, 3}); \
+    (run).lo = (v) < (run).lo ? (v) : (run).lo;                                            \
+    (run).hi = (run).hi < (v) ? (v) : (run).hi;                                            \
+  } while (0)
+
 // The single pass. Points of one cell usually come in runs (a cell row of
 // pixels), so sums are kept in locals for the current run and added to the
-// cell when the run ends: the hot loop then never round-trips memory.
+// cell when the run ends: the hot loop then never round-trips memory. A
+// point inside the current run's cell is recognised by its pixel bounds,
+// without the lookup tables, and added without a finiteness check: a NaN or
+// infinity makes the run's sums non-finite (finite floats cannot), and such
+// a run is summed again from its first point with the check.
 NADIR_VECTOR_CLONES
 void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
   const std::size_t ncells = grid.cells.size();
@@ -287,52 +312,71 @@ void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buff
   const double col_ref = 0.5 * grid.width_px, row_ref = 0.5 * grid.height_px;
   const std::size_t cols = std::size_t(grid.cols);
   const int width = grid.width_px, height = grid.height_px;
-  std::size_t cur = ncells;  // cell of the current run; ncells = none
-  CellSums run;              // the run's sums, shifted by its cell's reference
-  Double2 ref_xy{0, 0};
-  for (const CloudPoint& p : cloud.points) {
-    if (p.row >= height || p.col >= width) continue;
-    const double x = p.x_m, y = p.y_m, z = p.z_m;
-    if (!std::isfinite(x + y + z)) continue;  // any NaN or infinity (or overflow)
-    const std::size_t cell = std::size_t(row_bin[p.row]) * cols + std::size_t(col_bin[p.col]);
-    const Double2 xy{x, y};
-    if (cell != cur) {
-      if (cur != ncells) add_run(sums[cur], run);
-      cur = cell;
-      CellSums& s = sums[cell];
-      if (s.n == 0) {  // the cell's first point becomes its shift
-        s.x0 = x;
-        s.y0 = y;
-        s.z0 = z;
-        s.lo = s.hi = xy;
-      }
+  const CloudPoint* points = cloud.points.data();
+  const std::size_t np = cloud.points.size();
+  // x, y, z as doubles; lane 3 gets the disparity, never read (its sums are
+  // not used, so whatever it holds cannot reach a result).
+  const auto load = [&](std::size_t k, Double4& v) {
+    Float4 f;
+    std::memcpy(&f, &points[k].x_m, sizeof f);
+    v = __builtin_convertvector(f, Double4);
+  };
+  const auto finite = [](const Double4& v) { return std::isfinite(v[0] + v[1] + v[2]); };
+  std::size_t cur = ncells;                            // cell of the current run; ncells = none
+  std::size_t first = 0;                               // the run's first point
+  unsigned row0 = 0, rows = 0, col0 = 0, cols_px = 0;  // its cell's pixel bounds
+  const auto inside = [&](const CloudPoint& p) {
+    return (unsigned(p.row) - row0 < rows) & (unsigned(p.col) - col0 < cols_px);
+  };
+  CellSums run;                                 // the run's sums, shifted by its cell's reference
+  const auto end_run = [&](std::size_t last) {  // points [first, last) were the run
+    if (!finite(run.s_lin)) {  // it took a NaN or an infinity: again, with the check
+      Double4 v;
+      load(first, v);
+      const Double4 ref = run.ref;
       run = CellSums{};
-      run.x0 = s.x0;
-      run.y0 = s.y0;
-      run.z0 = s.z0;
-      run.lo = run.hi = xy;
-      ref_xy = Double2{s.x0, s.y0};
+      run.ref = ref;
+      run.lo = run.hi = v;
+      for (std::size_t k = first; k < last; ++k) {
+        load(k, v);
+        if (inside(points[k]) && finite(v)) NADIR_ADD_POINT(run, v);
+      }
+    }
+    add_run(sums[cur], run);
+  };
+  for (std::size_t k = 0; k < np; ++k) {
+    const CloudPoint& p = points[k];
+    Double4 v;
+    load(k, v);
+    if (!inside(p)) {
+      if (p.row >= height || p.col >= width || !finite(v)) continue;
+      if (cur != ncells) end_run(k);
+      cur = std::size_t(row_bin[p.row]) * cols + std::size_t(col_bin[p.col]);
+      first = k;
+      const CellPlane& bounds = grid.cells[cur];
+      row0 = unsigned(bounds.row0);
+      rows = unsigned(bounds.row1 - bounds.row0);
+      col0 = unsigned(bounds.col0);
+      cols_px = unsigned(bounds.col1 - bounds.col0);
+      CellSums& s = sums[cur];
+      if (s.n == 0) s.ref = s.lo = s.hi = v;  // the cell's first point becomes its shift
+      run = CellSums{};
+      run.ref = s.ref;
+      run.lo = run.hi = v;
       // The camera fit needs far fewer samples than there are points: one a
       // run (about 15 000 on a dense cloud) keeps the division out of the loop.
+      const double x = v[0], y = v[1], z = v[2];
       if (z > 0) {
         cam_cols.add(p.col - col_ref, x / z);
         cam_rows.add(p.row - row_ref, y / z);
       }
     }
-    const Double2 d = xy - ref_xy;
-    const double dz = z - run.z0;
-    ++run.n;
-    run.s_x_y += d;
-    run.s_z_xx += Double2{dz, d[0]} * Double2{1.0, d[0]};  // dz * 1 is exact
-    run.s_xy_yy += d * d[1];
-    run.s_xz_yz += d * dz;
-    run.s_zz += dz * dz;
-    run.lo = xy < run.lo ? xy : run.lo;
-    run.hi = run.hi < xy ? xy : run.hi;
+    NADIR_ADD_POINT(run, v);
   }
-  if (cur != ncells && run.n > 0) add_run(sums[cur], run);
+  if (cur != ncells) end_run(np);
   fit_camera(cam_cols, cam_rows, col_ref, row_ref, grid);
 }
+#undef NADIR_ADD_POINT
 
 // Mean angle to the valid 8-neighbours of every valid cell.
 void neighbour_angles(PlaneGrid& grid) {
