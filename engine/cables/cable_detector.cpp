@@ -4,6 +4,7 @@
 #include "engine/cables/cable_detector.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -95,16 +96,33 @@ double focal_px(const DepthImage& img) {
   return std::isfinite(f) && f > 0 ? f : 0.0;
 }
 
-// Whether a sum of `count` positive floats, each in [z_min, z_max], is exact
-// in double whatever the order: every such float is a whole multiple of the
-// ulp of z_min, so every partial sum is too, and doubles hold such multiples
+// Whether a sum of `count` positive floats, the smallest z_min, is exact in
+// double whatever the order: every such float is a whole multiple of the ulp
+// of z_min, so every partial sum is too, and doubles hold such multiples
 // exactly up to 2^53 of them. Then the sum of any grouping equals the plain
-// left-to-right sum bit for bit.
-bool sum_is_exact(std::size_t count, float z_min, float z_max) {
+// left-to-right sum bit for bit. `sum` (as computed, within 1e-9 of the true
+// sum for any count below 10^7) bounds every partial sum.
+bool sum_is_exact(std::size_t count, float z_min, double sum) {
   if (count == 0) return true;
+  if (count > 10'000'000) return false;
   const int ulp_exponent = std::max(std::ilogb(z_min) - 23, -149);
-  const double limit = std::ldexp(1.0, 53 + ulp_exponent);
-  return double(count) * double(z_max) * (1 + 1e-9) <= limit;
+  return sum * (1 + 1e-9) <= std::ldexp(1.0, 53 + ulp_exponent);
+}
+
+// Sums over every 7th point for the focal length (see focal_px).
+void focal_sums(const PointCloud& cloud, DepthImage& img) {
+  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
+  double uu = 0, ux = 0;
+  for (std::size_t k = 0; k < cloud.points.size(); k += kFocalStride) {
+    const CloudPoint& pt = cloud.points[k];
+    if (!std::isfinite(pt.z_m) || pt.z_m <= 0 || !std::isfinite(pt.x_m) || !std::isfinite(pt.y_m))
+      continue;
+    const double u = pt.col - cx, v = pt.row - cy;
+    uu += u * u + v * v;
+    ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
+  }
+  img.focal_uu = uu;
+  img.focal_ux = ux;
 }
 
 // Scatters the points' z into the depth image (the first point of a pixel
@@ -112,47 +130,36 @@ bool sum_is_exact(std::size_t count, float z_min, float z_max) {
 // the two interleaved partial sums exactly (see sum_is_exact).
 bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
   const std::size_t w = std::size_t(img.width);
-  const double cx = 0.5 * (cloud.width - 1), cy = 0.5 * (cloud.height - 1);
   const std::size_t np = cloud.points.size();
   const CloudPoint* points = cloud.points.data();
-  const int width = img.width, height = img.height;
+  const unsigned width = unsigned(img.width), height = unsigned(img.height);
   double sum0 = 0, sum1 = 0;  // two chains, so the adds do not wait on each other
-  std::size_t count = 0, next_focal = 0;
-  double focal_uu = 0, focal_ux = 0;
-  float z_min = std::numeric_limits<float>::max(), z_max = 0;
-  const auto visit = [&](std::size_t k, double& sum) {
-    const CloudPoint& pt = points[k];
-    if (k == next_focal) {
-      next_focal += kFocalStride;
-      if (std::isfinite(pt.z_m) && pt.z_m > 0 && std::isfinite(pt.x_m) && std::isfinite(pt.y_m)) {
-        const double u = pt.col - cx, v = pt.row - cy;
-        focal_uu += u * u + v * v;
-        focal_ux += (u * pt.x_m + v * pt.y_m) / pt.z_m;
-      }
-    }
-    if (pt.row >= height || pt.col >= width) return;
+  std::size_t count = 0;
+  float z_min = std::numeric_limits<float>::max();
+  const auto visit = [&](const CloudPoint& pt, double& sum) {
     const float zv = pt.z_m;
-    if (!(zv > 0 && zv <= std::numeric_limits<float>::max())) return;  // NaN, inf, <= 0
+    // z is positive and finite exactly when its bits, as an unsigned
+    // integer, are in [1, 0x7f7fffff] (+0 and the sign bit below and above).
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(zv);
+    if (!((pt.row < height) & (pt.col < width) & (bits - 1u < 0x7f7fffffu))) return;
     float& slot = z[std::size_t(pt.row) * w + pt.col];
     if (slot == slot) return;  // a duplicate pixel: keep the first
     slot = zv;
     sum += zv;
     ++count;
     z_min = std::min(z_min, zv);
-    z_max = std::max(z_max, zv);
   };
   std::size_t k = 0;
   for (; k + 2 <= np; k += 2) {
-    visit(k, sum0);
-    visit(k + 1, sum1);
+    visit(points[k], sum0);
+    visit(points[k + 1], sum1);
   }
-  if (k < np) visit(k, sum0);
-  img.focal_uu = focal_uu;
-  img.focal_ux = focal_ux;
+  if (k < np) visit(points[k], sum0);
   const std::size_t n = w * std::size_t(img.height);
   img.holes = int(n - count);
-  img.mean_z = count > 0 ? (sum0 + sum1) / double(count) : 0.0;
-  return sum_is_exact(count, z_min, z_max);
+  const double sum = sum0 + sum1;
+  img.mean_z = count > 0 ? sum / double(count) : 0.0;
+  return sum_is_exact(count, z_min, sum);
 }
 
 // The mean in the order the points come (for clouds whose sum is not exact
@@ -185,6 +192,7 @@ DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer
   float* z = buffer.fill_bytes(n, 0xff);  // all bits set: a NaN
   img.z = z;
   if (!scatter_depth(cloud, z, img)) img.mean_z = sequential_mean_z(cloud, z, n);
+  focal_sums(cloud, img);
   return img;
 }
 
