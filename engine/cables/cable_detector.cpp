@@ -141,7 +141,7 @@ bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
     // z is positive and finite exactly when its bits, as an unsigned
     // integer, are in [1, 0x7f7fffff] (+0 and the sign bit below and above).
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(zv);
-    if (!((pt.row < height) & (pt.col < width) & (bits - 1u < 0x7f7fffffu))) return;
+    if (!(int(pt.row < height) & int(pt.col < width) & int(bits - 1u < 0x7f7fffffu))) return;
     float& slot = z[std::size_t(pt.row) * w + pt.col];
     if (slot == slot) return;  // a duplicate pixel: keep the first
     slot = zv;
@@ -213,7 +213,8 @@ void height_row(const DepthImage& img, int i, const CableParams& p, float* __res
   valid3[0] = valid3[w - 1] = 0;
   for (int j = 1; j + 1 < w; ++j) {
     hs[j] = h[j - 1] + 2 * h[j] + h[j + 1];
-    valid3[j] = -std::int32_t((z[j - 1] == z[j - 1]) & (z[j] == z[j]) & (z[j + 1] == z[j + 1]));
+    valid3[j] = -(std::int32_t(z[j - 1] == z[j - 1]) & std::int32_t(z[j] == z[j]) &
+                  std::int32_t(z[j + 1] == z[j + 1]));
   }
 }
 
@@ -236,7 +237,8 @@ bool sobel_row(const float* __restrict up, const float* __restrict mid, const fl
     gcs[j] = gc;
     grs[j] = gr;
     const float m = std::abs(gc) + std::abs(gr);
-    const std::int32_t strong = -std::int32_t((m > thr) | (m != m) | (thr != thr));
+    const std::int32_t strong =
+        -(std::int32_t(m > thr) | std::int32_t(m != m) | std::int32_t(thr != thr));
     keep[j] = vu[j] & vm[j] & vd[j] & strong;
     any |= keep[j];
   }

@@ -32,18 +32,21 @@ std::optional<CloudFormat> detect_cloud_format(std::string_view bytes) {
 }
 
 Expected<LoadedCloud> load_cloud(const std::string& path) {
-  Expected<std::string> bytes = read_file_bytes(path);
-  if (!bytes) return bytes.error();
-  const std::optional<CloudFormat> format = detect_cloud_format(*bytes);
+  // Mapped, not copied: a zero-filled copy of a 17 MB file cost more than
+  // parsing it.
+  Expected<FileBytes> file = map_file_bytes(path);
+  if (!file) return file.error();
+  const std::string_view bytes = file->view();
+  const std::optional<CloudFormat> format = detect_cloud_format(bytes);
   if (!format) {
-    if (bytes->empty()) return Error{path + ": empty file, expected a point cloud"};
+    if (bytes.empty()) return Error{path + ": empty file, expected a point cloud"};
     return Error{path +
                  ": not a point cloud file: expected a thesis PPM ('P6') or a PLY ('ply') "
                  "first line, found " +
-                 cloud_io::quote(std::string_view(*bytes).substr(0, bytes->find('\n')))};
+                 cloud_io::quote(bytes.substr(0, bytes.find('\n')))};
   }
-  Expected<PointCloud> cloud = *format == CloudFormat::Thesis ? parse_thesis_cloud(*bytes, path)
-                                                              : parse_ply_cloud(*bytes, path);
+  Expected<PointCloud> cloud = *format == CloudFormat::Thesis ? parse_thesis_cloud(bytes, path)
+                                                              : parse_ply_cloud(bytes, path);
   if (!cloud) return cloud.error();
   return LoadedCloud{std::move(cloud).value(), *format};
 }

@@ -44,6 +44,49 @@ constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+constexpr std::uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// The run of decimal digits at the start of the 8 bytes at p: how many (0-8)
+// and their value. Eight characters at a time (SWAR): bytes XOR '0' are the
+// digit values for digits and >= 10 for anything else.
+int eight_digits(const char* p, std::uint64_t& value) {
+  std::uint64_t x;
+  std::memcpy(&x, p, 8);
+  x ^= 0x3030303030303030ull;
+  const std::uint64_t non_digit =
+      (((x & 0x7f7f7f7f7f7f7f7full) + 0x7676767676767676ull) | x) & 0x8080808080808080ull;
+  const int n = non_digit ? std::countr_zero(non_digit) / 8 : 8;
+  if (n == 0) return 0;
+  x <<= 8 * (8 - n);  // drop what follows; the zero bytes become leading zeros
+  x = x * 10 + (x >> 8);
+  x = (((x & 0x000000ff000000ffull) * (100 + (1000000ull << 32))) +
+       (((x >> 16) & 0x000000ff000000ffull) * (1 + (10000ull << 32)))) >>
+      32;
+  value = x & 0xffffffffull;
+  return n;
+}
+
+// Appends the digits at p to mantissa (mantissa * 10^n + digits) and counts
+// them; returns the first non-digit. Past 19 digits the mantissa is garbage
+// and the caller refuses the number anyway. Fractions (typically 7-9
+// digits) go eight at a time; short runs one by one.
+const char* scan_digits(const char* p, const char* e, std::uint64_t& mantissa, int& digits,
+                        bool swar) {
+  if constexpr (std::endian::native == std::endian::little) {
+    if (swar && e - p >= 8) {
+      std::uint64_t v = 0;
+      const int n = eight_digits(p, v);
+      mantissa = mantissa * kPow10[n] + v;
+      digits += n;
+      p += n;
+      if (n < 8) return p;
+    }
+  }
+  for (; p < e && unsigned(*p - '0') < 10; ++p, ++digits)
+    mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+  return p;
+}
+
 // Clinger's fast path for "[-]digits[.digits]" (what our writers produce
 // for ordinary values): with the digits as an integer M <= 2^53 and at most
 // 22 of them after the point, M / 10^p is one correctly rounded division.
@@ -55,12 +98,12 @@ const char* parse_simple_decimal(const char* s, const char* e, double& value) {
   std::uint64_t mantissa = 0;
   int digits = 0, fraction_digits = 0;
   const char* const digits_start = p;
-  for (; p < e && unsigned(*p - '0') < 10; ++p, ++digits)
-    mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+  p = scan_digits(p, e, mantissa, digits, false);
   if (p < e && *p == '.') {
     ++p;
-    for (; p < e && unsigned(*p - '0') < 10; ++p, ++digits, ++fraction_digits)
-      mantissa = mantissa * 10 + std::uint64_t(*p - '0');
+    const int before = digits;
+    p = scan_digits(p, e, mantissa, digits, true);
+    fraction_digits = digits - before;
   }
   if (digits == 0 || digits > 19 || fraction_digits > 22 || mantissa > (1ull << 53) ||
       p == digits_start)
@@ -73,22 +116,36 @@ const char* parse_simple_decimal(const char* s, const char* e, double& value) {
 
 }  // namespace
 
-std::from_chars_result parse_float(const char* first, const char* last, float& value) {
+namespace {
+
+// A float keeps 24 of the double's 53 significand bits; narrowing d rounds
+// like the direct float parse unless the 29 dropped bits are exactly one
+// half, or d is outside the normal float range.
+bool narrows_like_float_parse(double d) {
+  const double magnitude = std::fabs(d);
+  const std::uint64_t dropped = std::bit_cast<std::uint64_t>(d) & ((1ull << 29) - 1);
+  return d == 0 ||
+         (magnitude >= double(std::numeric_limits<float>::min()) &&
+          magnitude <= double(std::numeric_limits<float>::max()) && dropped != (1ull << 28));
+}
+
+}  // namespace
+
+const char* parse_simple_float(const char* first, const char* last, float& value) {
   double d = 0;
-  std::from_chars_result r{first, std::errc()};
-  r.ptr = parse_simple_decimal(first, last, d);
-  if (!r.ptr) r = std::from_chars(first, last, d);
-  if (r.ec == std::errc()) {
-    const double magnitude = std::fabs(d);
-    // A float keeps 24 of the double's 53 significand bits; narrowing rounds
-    // like the direct parse unless the 29 dropped bits are exactly one half.
-    const std::uint64_t dropped = std::bit_cast<std::uint64_t>(d) & ((1ull << 29) - 1);
-    if (d == 0 ||
-        (magnitude >= double(std::numeric_limits<float>::min()) &&
-         magnitude <= double(std::numeric_limits<float>::max()) && dropped != (1ull << 28))) {
-      value = float(d);
-      return r;
-    }
+  const char* p = parse_simple_decimal(first, last, d);
+  if (!p || !narrows_like_float_parse(d)) return nullptr;
+  value = float(d);
+  return p;
+}
+
+std::from_chars_result parse_float(const char* first, const char* last, float& value) {
+  if (const char* p = parse_simple_float(first, last, value)) return {p, std::errc()};
+  double d = 0;
+  const std::from_chars_result r = std::from_chars(first, last, d);
+  if (r.ec == std::errc() && narrows_like_float_parse(d)) {
+    value = float(d);
+    return r;
   }
   return std::from_chars(first, last, value);
 }

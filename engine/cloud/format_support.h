@@ -50,6 +50,10 @@ std::size_t count_tokens(std::string_view line);
 // narrowing could round differently (the double is exactly halfway between
 // two floats, or outside the normal float range). Same results, same errors.
 std::from_chars_result parse_float(const char* first, const char* last, float& value);
+// parse_float's fast path alone: "[-]digits[.digits]" read exactly as
+// parse_float reads it, returning the end of the number; nullptr for
+// anything else (which parse_float may still accept).
+const char* parse_simple_float(const char* first, const char* last, float& value);
 
 // Whole-token integer parse; false if the token is not entirely an integer
 // or does not fit.

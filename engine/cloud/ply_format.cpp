@@ -16,85 +16,21 @@
 #include <vector>
 
 #include "engine/cloud/format_support.h"
+#include "engine/cloud/ply_header.h"
+#include "engine/common/scratch_memory.h"
 
 namespace nadir {
 namespace {
 
 using cloud_io::quote;
 
-enum class PlyType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
-
-struct TypeInfo {
-  PlyType type;
-  std::string_view name;
-  std::string_view alias;
-  std::size_t size;
-  double min, max;  // for the integer types
-};
-
-constexpr TypeInfo kTypes[] = {
-    {PlyType::Int8, "char", "int8", 1, -128, 127},
-    {PlyType::UInt8, "uchar", "uint8", 1, 0, 255},
-    {PlyType::Int16, "short", "int16", 2, -32768, 32767},
-    {PlyType::UInt16, "ushort", "uint16", 2, 0, 65535},
-    {PlyType::Int32, "int", "int32", 4, -2147483648.0, 2147483647.0},
-    {PlyType::UInt32, "uint", "uint32", 4, 0, 4294967295.0},
-    {PlyType::Float32, "float", "float32", 4, 0, 0},
-    {PlyType::Float64, "double", "float64", 8, 0, 0},
-};
-
-const TypeInfo& info(PlyType t) { return kTypes[std::size_t(t)]; }
-bool is_integer(PlyType t) { return t < PlyType::Float32; }
-
-std::optional<PlyType> type_from_name(std::string_view name) {
-  for (const TypeInfo& t : kTypes)
-    if (name == t.name || name == t.alias) return t.type;
-  return std::nullopt;
-}
-
-// Which point field a vertex property fills.
-enum class Field : std::uint8_t { None, X, Y, Z, Red, Green, Blue, Row, Col, Disparity };
-
-Field field_from_name(std::string_view name) {
-  if (name == "x") return Field::X;
-  if (name == "y") return Field::Y;
-  if (name == "z") return Field::Z;
-  if (name == "red") return Field::Red;
-  if (name == "green") return Field::Green;
-  if (name == "blue") return Field::Blue;
-  if (name == "i") return Field::Row;
-  if (name == "j") return Field::Col;
-  if (name == "disparity") return Field::Disparity;
-  return Field::None;
-}
-
-struct Property {
-  std::string name;
-  PlyType type = PlyType::Float32;
-  bool is_list = false;
-  PlyType count_type = PlyType::UInt8;
-  Field field = Field::None;
-};
-
-struct Element {
-  std::string name;
-  std::uint64_t count = 0;
-  std::size_t line = 0;  // header line that declared it
-  std::vector<Property> properties;
-
-  // The fewest bytes one instance can take, to bound counts by file size.
-  std::size_t min_bytes(bool binary) const {
-    if (!binary) return 2 * properties.size();  // a digit and a separator each
-    std::size_t n = 0;
-    for (const Property& p : properties) n += info(p.is_list ? p.count_type : p.type).size;
-    return n;
-  }
-  bool fixed_size() const {
-    for (const Property& p : properties)
-      if (p.is_list) return false;
-    return true;
-  }
-};
+using ply_detail::Element;
+using ply_detail::Field;
+using ply_detail::info;
+using ply_detail::is_integer;
+using ply_detail::PlyHeader;
+using ply_detail::PlyType;
+using ply_detail::Property;
 
 template <typename T>
 T load_le(const char* p) {
@@ -225,6 +161,54 @@ std::string field_problem(Field f, double v) {
   return "invalid value";
 }
 
+// The vertex layout Nadir writes: float x y z, uchar red green blue, ushort
+// i j, float disparity.
+constexpr std::size_t kNadirVertexBytes = 4 * 3 + 3 + 2 * 2 + 4;
+
+bool is_nadir_layout(const Element& e) {
+  static constexpr std::pair<Field, PlyType> kLayout[] = {
+      {Field::X, PlyType::Float32},        {Field::Y, PlyType::Float32},
+      {Field::Z, PlyType::Float32},        {Field::Red, PlyType::UInt8},
+      {Field::Green, PlyType::UInt8},      {Field::Blue, PlyType::UInt8},
+      {Field::Row, PlyType::UInt16},       {Field::Col, PlyType::UInt16},
+      {Field::Disparity, PlyType::Float32}};
+  if (e.properties.size() != std::size(kLayout)) return false;
+  for (std::size_t k = 0; k < std::size(kLayout); ++k) {
+    const Property& p = e.properties[k];
+    if (p.is_list || p.field != kLayout[k].first || p.type != kLayout[k].second) return false;
+  }
+  return true;
+}
+
+// Nadir's own layout in one tight loop: the same values and checks as the
+// general loop (floats finite, pixel indices under the limit). False at the
+// first vertex it would refuse, leaving the explanation to the general loop.
+bool read_nadir_vertices(const char* d, std::size_t count, std::vector<CloudPoint>& out) {
+  // resize() costs one memset of memory parse() reserved; push_back() would
+  // cost more, its end pointer going through memory at every vertex.
+  out.resize(count);
+  CloudPoint* p = out.data();
+  int ok = 1;
+  for (std::size_t k = 0; k < count; ++k, d += kNadirVertexBytes) {
+    CloudPoint& v = p[k];
+    v.x_m = load_le<float>(d);
+    v.y_m = load_le<float>(d + 4);
+    v.z_m = load_le<float>(d + 8);
+    v.r = std::uint8_t(d[12]);
+    v.g = std::uint8_t(d[13]);
+    v.b = std::uint8_t(d[14]);
+    v.row = load_le<std::uint16_t>(d + 15);
+    v.col = load_le<std::uint16_t>(d + 17);
+    v.disparity_px = load_le<float>(d + 19);
+    constexpr float kMax = std::numeric_limits<float>::max();
+    // int, not bool: one test per vertex, no branch per value.
+    ok &= int(std::abs(v.x_m) <= kMax) & int(std::abs(v.y_m) <= kMax) &
+          int(std::abs(v.z_m) <= kMax) & int(std::abs(v.disparity_px) <= kMax) &
+          int(v.row < cloud_io::kMaxImageSidePx) & int(v.col < cloud_io::kMaxImageSidePx);
+  }
+  return ok != 0;
+}
+
 class Parser {
  public:
   Parser(std::string_view bytes, std::string_view source_name)
@@ -238,7 +222,6 @@ class Parser {
   Error at_offset(std::size_t offset, const std::string& what) const {
     return Error{std::string(name_) + ": byte offset " + std::to_string(offset) + ": " + what};
   }
-  std::optional<Error> parse_header();
   std::optional<Error> check_counts();
   std::optional<Error> read_ascii_body();
   std::optional<Error> read_binary_body();
@@ -247,9 +230,9 @@ class Parser {
            std::to_string(k + 1) + " of " + std::to_string(e.count);
   }
   void place_without_indices(CloudPoint& p, std::uint64_t k) const {
-    if (!has_indices_ && width_ > 0) {
-      p.row = std::uint16_t(k / std::uint64_t(width_));
-      p.col = std::uint16_t(k % std::uint64_t(width_));
+    if (!h_.has_indices && h_.width > 0) {
+      p.row = std::uint16_t(k / std::uint64_t(h_.width));
+      p.col = std::uint16_t(k % std::uint64_t(h_.width));
     }
   }
 
@@ -257,183 +240,18 @@ class Parser {
   std::string_view name_;
   cloud_io::LineReader lines_;
 
-  bool binary_ = false;
-  std::vector<Element> elements_;
-  std::size_t vertex_ = 0;  // index of the vertex element
-  bool has_size_ = false;
-  int width_ = 0, height_ = 0;
-  std::string time_;
-  bool has_indices_ = false;
-  bool has_colour_ = false;
-  std::size_t body_offset_ = 0;
+  PlyHeader h_;
   std::size_t vertex_first_line_ = 0;        // ASCII: line of vertex 1
   std::size_t vertex_offset_ = 0;            // binary: byte offset of vertex 1
   std::vector<std::size_t> vertex_offsets_;  // binary with list properties
   std::vector<CloudPoint> points_;
 };
 
-std::optional<Error> Parser::parse_header() {
-  std::string_view line;
-  lines_.next(line);
-  {
-    std::string_view magic = line;
-    if (!magic.empty() && magic.back() == '\r') magic.remove_suffix(1);
-    if (magic != "ply") return at_line(1, "expected 'ply', found " + quote(line));
-  }
-  bool has_format = false;
-  std::size_t size_line = 0;
-  for (;;) {
-    if (!lines_.next(line))
-      return at_line(lines_.line_number() + 1, "expected 'end_header', found end of file");
-    const std::size_t n = lines_.line_number();
-    std::size_t pos = 0;
-    const std::string_view keyword = cloud_io::next_token(line, pos);
-    std::vector<std::string_view> args;
-    for (std::string_view t = cloud_io::next_token(line, pos); !t.empty();
-         t = cloud_io::next_token(line, pos))
-      args.push_back(t);
-
-    if (keyword == "end_header" && args.empty()) {
-      if (!has_format) return at_line(n, "expected a 'format' line before 'end_header'");
-      break;
-    }
-    if (keyword == "format") {
-      if (has_format) return at_line(n, "a second 'format' line");
-      if (args.size() != 2)
-        return at_line(n, "expected 'format <encoding> 1.0', found " + quote(line));
-      if (args[0] == "binary_big_endian")
-        return at_line(n,
-                       "big-endian binary PLY is not supported; convert it to "
-                       "binary_little_endian or ascii");
-      if (args[0] != "ascii" && args[0] != "binary_little_endian")
-        return at_line(
-            n, "expected format 'ascii' or 'binary_little_endian', found " + quote(args[0]));
-      if (args[1] != "1.0")
-        return at_line(n, "expected PLY version '1.0', found " + quote(args[1]));
-      binary_ = args[0] == "binary_little_endian";
-      has_format = true;
-    } else if (keyword == "comment") {
-      if (args.size() >= 2 && args[0] == "nadir" && args[1] == "image_size") {
-        long long w = 0, h = 0;
-        if (args.size() != 4 || !cloud_io::parse_int(args[2], w) ||
-            !cloud_io::parse_int(args[3], h))
-          return at_line(
-              n, "expected 'comment nadir image_size <width> <height>', found " + quote(line));
-        if (w < 0 || h < 0 || w > cloud_io::kMaxImageSidePx || h > cloud_io::kMaxImageSidePx ||
-            std::uint64_t(w) * std::uint64_t(h) > cloud_io::kMaxImagePixels)
-          return at_line(n, "image size " + std::to_string(w) + " x " + std::to_string(h) +
-                                " is outside the limits (0-" +
-                                std::to_string(cloud_io::kMaxImageSidePx) + " a side, " +
-                                std::to_string(cloud_io::kMaxImagePixels) + " pixels)");
-        has_size_ = true;
-        width_ = int(w);
-        height_ = int(h);
-        size_line = n;
-      } else if (args.size() >= 2 && args[0] == "nadir" && args[1] == "time") {
-        if (args.size() != 3)
-          return at_line(n, "expected 'comment nadir time <timestamp>', found " + quote(line));
-        if (!cloud_io::is_valid_time_token(args[2]))
-          return at_line(n, "timestamp " + quote(args[2]) + " contains control characters");
-        time_ = std::string(args[2]);
-      }
-    } else if (keyword == "obj_info") {
-      // Free text, like a comment.
-    } else if (keyword == "element") {
-      std::uint64_t count = 0;
-      if (args.size() != 2 || !cloud_io::parse_uint64(args[1], count))
-        return at_line(n, "expected 'element <name> <count>', found " + quote(line));
-      elements_.push_back(Element{std::string(args[0]), count, n, {}});
-    } else if (keyword == "property") {
-      if (elements_.empty()) return at_line(n, "'property' before any 'element'");
-      Property prop;
-      if (!args.empty() && args[0] == "list") {
-        const auto count_type = args.size() == 4 ? type_from_name(args[1]) : std::nullopt;
-        const auto item_type = args.size() == 4 ? type_from_name(args[2]) : std::nullopt;
-        if (!count_type || !item_type || !is_integer(*count_type))
-          return at_line(
-              n, "expected 'property list <integer type> <type> <name>', found " + quote(line));
-        prop.is_list = true;
-        prop.count_type = *count_type;
-        prop.type = *item_type;
-        prop.name = std::string(args[3]);
-      } else {
-        const auto type = args.size() == 2 ? type_from_name(args[0]) : std::nullopt;
-        if (!type)
-          return at_line(n,
-                         "expected 'property <type> <name>' with type char, uchar, short, "
-                         "ushort, int, uint, float or double, found " +
-                             quote(line));
-        prop.type = *type;
-        prop.name = std::string(args[1]);
-      }
-      for (const Property& other : elements_.back().properties)
-        if (other.name == prop.name)
-          return at_line(n, "property " + quote(prop.name) + " declared twice");
-      elements_.back().properties.push_back(std::move(prop));
-    } else {
-      return at_line(n,
-                     "expected a PLY header line (format, comment, element, property, "
-                     "end_header), found " +
-                         quote(line));
-    }
-  }
-  body_offset_ = lines_.offset();
-  vertex_first_line_ = lines_.line_number() + 1;
-
-  // The vertex element and what its properties mean.
-  vertex_ = elements_.size();
-  for (std::size_t e = 0; e < elements_.size(); ++e)
-    if (elements_[e].name == "vertex") {
-      vertex_ = e;
-      break;
-    }
-  if (vertex_ == elements_.size())
-    return at_line(lines_.line_number(), "no 'element vertex' in the header");
-  Element& vertex = elements_[vertex_];
-  bool seen[10] = {};
-  for (Property& p : vertex.properties) {
-    p.field = field_from_name(p.name);
-    if (p.field == Field::None) continue;
-    if (p.is_list)
-      return at_line(vertex.line, "vertex property " + quote(p.name) + " must not be a list");
-    seen[std::size_t(p.field)] = true;
-  }
-  for (Field f : {Field::X, Field::Y, Field::Z}) {
-    if (!seen[std::size_t(f)])
-      return at_line(vertex.line, std::string("vertex has no property '") +
-                                      (f == Field::X   ? "x"
-                                       : f == Field::Y ? "y"
-                                                       : "z") +
-                                      "'");
-  }
-  if (seen[std::size_t(Field::Row)] != seen[std::size_t(Field::Col)])
-    return at_line(vertex.line,
-                   "vertex has only one of the pixel indices i (row) and j (column); need both");
-  has_indices_ = seen[std::size_t(Field::Row)];
-  has_colour_ = seen[std::size_t(Field::Red)] || seen[std::size_t(Field::Green)] ||
-                seen[std::size_t(Field::Blue)];
-  if (vertex.count > cloud_io::kMaxImagePixels)
-    return at_line(vertex.line, "vertex count " + std::to_string(vertex.count) +
-                                    " exceeds the limit of " +
-                                    std::to_string(cloud_io::kMaxImagePixels));
-  const std::uint64_t pixels = std::uint64_t(width_) * std::uint64_t(height_);
-  if (!has_indices_ && (!has_size_ || vertex.count != pixels))
-    return at_line(vertex.line,
-                   "no pixel indices i/j; Nadir needs an organised cloud (vertex properties i "
-                   "and j, or 'comment nadir image_size W H' with exactly W*H vertices in "
-                   "row-major order)");
-  if (has_size_ && vertex.count > pixels)
-    return at_line(vertex.line, std::to_string(vertex.count) + " vertices but the image (line " +
-                                    std::to_string(size_line) + ") has only " +
-                                    std::to_string(pixels) + " pixels");
-  return std::nullopt;
-}
-
 std::optional<Error> Parser::check_counts() {
   // An ASCII file needs no newline after its last line, hence the +1.
-  std::uint64_t budget = bytes_.size() - body_offset_ + (binary_ ? 0 : 1);
-  for (const Element& e : elements_) {
-    const std::size_t min_bytes = e.min_bytes(binary_);
+  std::uint64_t budget = bytes_.size() - h_.body_offset + (h_.binary ? 0 : 1);
+  for (const Element& e : h_.elements) {
+    const std::size_t min_bytes = e.min_bytes(h_.binary);
     if (min_bytes == 0) {
       if (e.count > 0)
         return at_line(e.line, "element " + quote(e.name) + " has instances but no properties");
@@ -442,7 +260,7 @@ std::optional<Error> Parser::check_counts() {
     if (e.count > budget / min_bytes)
       return at_line(e.line, "element " + quote(e.name) + " declares " + std::to_string(e.count) +
                                  " instances, more than the " +
-                                 std::to_string(bytes_.size() - body_offset_) +
+                                 std::to_string(bytes_.size() - h_.body_offset) +
                                  " bytes after the header can hold");
     budget -= e.count * min_bytes;
   }
@@ -452,9 +270,9 @@ std::optional<Error> Parser::check_counts() {
 std::optional<Error> Parser::read_ascii_body() {
   std::string_view line;
   std::string problem;
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const Element& el = elements_[e];
-    if (e == vertex_) vertex_first_line_ = lines_.line_number() + 1;
+  for (std::size_t e = 0; e < h_.elements.size(); ++e) {
+    const Element& el = h_.elements[e];
+    if (e == h_.vertex) vertex_first_line_ = lines_.line_number() + 1;
     for (std::uint64_t k = 0; k < el.count; ++k) {
       if (!lines_.next(line))
         return at_line(lines_.line_number() + 1,
@@ -489,7 +307,7 @@ std::optional<Error> Parser::read_ascii_body() {
           ++found;
           double v = 0;
           problem = parse_ascii_value(token, prop.type, v);
-          if (problem.empty() && e == vertex_ && !store_field(prop.field, v, p))
+          if (problem.empty() && e == h_.vertex && !store_field(prop.field, v, p))
             problem = field_problem(prop.field, v);
           if (!problem.empty())
             return at_line(
@@ -502,7 +320,7 @@ std::optional<Error> Parser::read_ascii_body() {
       if (short_line || !cloud_io::next_token(line, pos).empty())
         return at_line(n, instance_label(el, k) + ": expected " + std::to_string(expected) +
                               " numbers, found " + std::to_string(cloud_io::count_tokens(line)));
-      if (e == vertex_) {
+      if (e == h_.vertex) {
         place_without_indices(p, k);
         points_.push_back(p);
       }
@@ -517,16 +335,23 @@ std::optional<Error> Parser::read_ascii_body() {
 }
 
 std::optional<Error> Parser::read_binary_body() {
-  std::size_t pos = body_offset_;
+  std::size_t pos = h_.body_offset;
   std::string problem;
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const Element& el = elements_[e];
-    const bool is_vertex = e == vertex_;
+  for (std::size_t e = 0; e < h_.elements.size(); ++e) {
+    const Element& el = h_.elements[e];
+    const bool is_vertex = e == h_.vertex;
     // Variable-size vertices: remember where each starts, for messages.
     const bool record_offsets = is_vertex && !el.fixed_size();
     if (is_vertex) {
       vertex_offset_ = pos;
       if (record_offsets) vertex_offsets_.reserve(std::size_t(el.count));
+      if (is_nadir_layout(el) && el.count <= (bytes_.size() - pos) / kNadirVertexBytes) {
+        if (read_nadir_vertices(bytes_.data() + pos, std::size_t(el.count), points_)) {
+          pos += std::size_t(el.count) * kNadirVertexBytes;
+          continue;
+        }
+        points_.clear();  // a value it does not take: the loop below finds and names it
+      }
     } else if (el.fixed_size()) {
       // Skipped whole: its size is known, and check_counts() bounded it.
       const std::uint64_t bytes = el.count * el.min_bytes(true);
@@ -588,16 +413,18 @@ std::optional<Error> Parser::read_binary_body() {
 Expected<PointCloud> Parser::parse() {
   if (bytes_.empty())
     return Error{std::string(name_) + ": empty file, expected a PLY cloud ('ply')"};
-  if (auto error = parse_header()) return *error;
+  if (auto error = ply_detail::read_ply_header(lines_, name_, h_)) return *error;
+  vertex_first_line_ = h_.first_body_line;
   if (auto error = check_counts()) return *error;
-  points_.reserve(std::size_t(elements_[vertex_].count));
-  if (auto error = binary_ ? read_binary_body() : read_ascii_body()) return *error;
+  points_.reserve(std::size_t(h_.elements[h_.vertex].count));
+  advise_huge_pages(points_.data(), points_.capacity() * sizeof(CloudPoint));
+  if (auto error = h_.binary ? read_binary_body() : read_ascii_body()) return *error;
 
   PointCloud cloud;
-  cloud.time = std::move(time_);
-  if (has_size_) {
-    cloud.width = width_;
-    cloud.height = height_;
+  cloud.time = std::move(h_.time);
+  if (h_.has_size) {
+    cloud.width = h_.width;
+    cloud.height = h_.height;
   } else {
     int max_row = -1, max_col = -1;
     for (const CloudPoint& p : points_) {
@@ -607,7 +434,7 @@ Expected<PointCloud> Parser::parse() {
     cloud.width = max_col + 1;
     cloud.height = max_row + 1;
     if (std::uint64_t(cloud.width) * std::uint64_t(cloud.height) > cloud_io::kMaxImagePixels)
-      return at_line(elements_[vertex_].line,
+      return at_line(h_.elements[h_.vertex].line,
                      "image size " + std::to_string(cloud.width) + " x " +
                          std::to_string(cloud.height) + " (from the largest i and j) exceeds " +
                          std::to_string(cloud_io::kMaxImagePixels) + " pixels");
@@ -615,13 +442,13 @@ Expected<PointCloud> Parser::parse() {
   cloud.points = std::move(points_);
   if (const auto problem = cloud_io::find_pixel_problem(cloud)) {
     const std::string what = cloud_io::describe_pixel_problem(cloud, *problem, "vertex");
-    if (!binary_) return at_line(vertex_first_line_ + problem->index, what);
-    const Element& v = elements_[vertex_];
+    if (!h_.binary) return at_line(vertex_first_line_ + problem->index, what);
+    const Element& v = h_.elements[h_.vertex];
     const std::size_t offset = v.fixed_size() ? vertex_offset_ + problem->index * v.min_bytes(true)
                                               : vertex_offsets_[problem->index];
     return at_offset(offset, what);
   }
-  if (has_colour_) cloud.image = cloud_io::image_from_point_colours(cloud);
+  if (h_.has_colour) cloud.image = cloud_io::image_from_point_colours(cloud);
   return cloud;
 }
 

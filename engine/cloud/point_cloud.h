@@ -35,7 +35,7 @@ struct RgbImage {
 // point's row/col lies inside width x height, and no pixel has two points:
 // readers and the stereo pipeline guarantee it.
 struct PointCloud {
-  int width = 0;   // pixels of the reference image
+  int width = 0;  // pixels of the reference image
   int height = 0;
   std::string time;  // capture timestamp as written in the file (#time=)
   std::vector<CloudPoint> points;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "engine/cloud/format_support.h"
+#include "engine/common/scratch_memory.h"
 
 namespace nadir {
 namespace {
@@ -53,6 +54,50 @@ std::string_view token_at(const char* s, const char* e) {
   const char* t = s;
   while (t < e && !is_blank(*t)) ++t;
   return std::string_view(s, std::size_t(t - s));
+}
+
+// The line as Nadir and the thesis write it -- "# x y z r g b i j d", single
+// spaces, plain decimals, colours 0-255, pixels in range -- in one pass.
+// False for anything else, which parse_point then reads (and explains).
+bool parse_point_fast(std::string_view line, CloudPoint& p) {
+  const char* s = line.data();
+  const char* const e = s + line.size();
+  if (e - s < 3 || s[1] != ' ') return false;
+  s += 2;
+  float reals[4];
+  unsigned ints[5];
+  for (int field = 0; field < kPointFields; ++field) {
+    if (field > 0) {
+      if (s == e || *s != ' ') return false;
+      ++s;
+    }
+    if (field < 3 || field == 8) {
+      s = cloud_io::parse_simple_float(s, e, reals[field < 3 ? field : 3]);
+      if (!s) return false;
+    } else {
+      const char* const start = s;
+      unsigned v = 0;
+      for (; s < e && unsigned(*s - '0') < 10 && s - start < 5; ++s)
+        v = v * 10 + unsigned(*s - '0');
+      if (s == start || (s < e && unsigned(*s - '0') < 10)) return false;
+      ints[field - 3] = v;
+    }
+  }
+  if (s != e) return false;
+  if ((ints[0] | ints[1] | ints[2]) > 255) return false;
+  if (ints[3] >= unsigned(cloud_io::kMaxImageSidePx) ||
+      ints[4] >= unsigned(cloud_io::kMaxImageSidePx))
+    return false;
+  p.x_m = reals[0];
+  p.y_m = reals[1];
+  p.z_m = reals[2];
+  p.disparity_px = reals[3];
+  p.r = std::uint8_t(ints[0]);
+  p.g = std::uint8_t(ints[1]);
+  p.b = std::uint8_t(ints[2]);
+  p.row = std::uint16_t(ints[3]);
+  p.col = std::uint16_t(ints[4]);
+  return true;
 }
 
 bool Parser::parse_point(std::string_view line, CloudPoint& p, std::string& problem) const {
@@ -171,6 +216,10 @@ Expected<PointCloud> Parser::parse() {
                             std::to_string(kMinPointLineBytes) + ")");
   }
 
+  // Huge pages for the point array (7 MB at 640x480), asked for before the
+  // first touch: fresh 4 KiB pages would cost more than parsing into them.
+  cloud.points.reserve(std::size_t(count));
+  advise_huge_pages(cloud.points.data(), cloud.points.capacity() * sizeof(CloudPoint));
   cloud.points.resize(std::size_t(count));
   std::string problem;
   for (std::size_t k = 0; k < count; ++k) {
@@ -183,7 +232,8 @@ Expected<PointCloud> Parser::parse() {
                                                " points in line 3 but has " + std::to_string(k) +
                                                " point lines; expected " + kPointLayout +
                                                ", found " + quote(line));
-    if (!parse_point(line, cloud.points[k], problem)) return at_line(lines_.line_number(), problem);
+    if (!parse_point_fast(line, cloud.points[k]) && !parse_point(line, cloud.points[k], problem))
+      return at_line(lines_.line_number(), problem);
   }
 
   // "<width> <height>"

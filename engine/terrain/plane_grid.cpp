@@ -326,7 +326,7 @@ void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buff
   std::size_t first = 0;                               // the run's first point
   unsigned row0 = 0, rows = 0, col0 = 0, cols_px = 0;  // its cell's pixel bounds
   const auto inside = [&](const CloudPoint& p) {
-    return (unsigned(p.row) - row0 < rows) & (unsigned(p.col) - col0 < cols_px);
+    return (int(unsigned(p.row) - row0 < rows) & int(unsigned(p.col) - col0 < cols_px)) != 0;
   };
   CellSums run;                                 // the run's sums, shifted by its cell's reference
   const auto end_run = [&](std::size_t last) {  // points [first, last) were the run
