@@ -16,7 +16,15 @@ namespace {
 
 // The ROI detector decodes without decimation below this edge (decimation
 // by 2 misses tags under ~2x the decode minimum); above it the user's setting.
+// Either way with one thread: a region is small, and a second thread cost
+// more in hand-overs (about 66 context switches a frame) than it saved.
 constexpr double kFineDetectorBelowEdgePx = 48.0;
+// Full-frame acquisition first searches quads at this many times the user's
+// decimation (a quarter of the pixels at the default); a tag found there is
+// decoded again at full resolution in a region around it, as the next frame
+// would be. Only when that finds nothing is the whole frame searched at the
+// user's decimation (small, far tags).
+constexpr float kAcquisitionDecimationFactor = 2.0f;
 // Gains of the alpha-beta filter: positions trust the measurement, the
 // velocity and the edge's rate of change learn slowly (the robot moves
 // smoothly in the image; what jumps from frame to frame is the camera's
@@ -58,7 +66,8 @@ const char* to_string(TrackState state) {
 struct RobotTracker::Impl {
   RobotTrackerParams params;
   TagDetector full;
-  std::optional<TagDetector> fine;
+  std::optional<TagDetector> fine, region_detector,
+      coarse;  // regions below / above 48 px; acquisition
   double context_ratio = 1.3;
   int border_cells = 8;      // cells across the detection edge
   double expected_edge = 0;  // hint for full-frame searches, px (0: unknown)
@@ -127,18 +136,51 @@ struct RobotTracker::Impl {
     misses = 0;
   }
 
-  Expected<TagDetector*> roi_detector(double predicted_edge_px) {
-    if (predicted_edge_px >= kFineDetectorBelowEdgePx || full.params().quad_decimate <= 1.0f)
-      return &full;
-    if (!fine) {
-      TagDetectorParams p = full.params();
-      p.quad_decimate = 1.0f;
-      p.threads = 1;  // a small region: thread start-up costs more than it saves
+  // A one-thread copy of the full-frame detector with the given decimation.
+  static Expected<TagDetector*> variant(std::optional<TagDetector>& slot, const TagDetector& base,
+                                        float quad_decimate) {
+    if (!slot) {
+      TagDetectorParams p = base.params();
+      p.quad_decimate = quad_decimate;
+      p.threads = 1;
       auto d = TagDetector::create(p);
       if (!d) return d.error();
-      fine.emplace(std::move(d).value());
+      slot.emplace(std::move(d).value());
     }
-    return &*fine;
+    return &*slot;
+  }
+
+  Expected<TagDetector*> roi_detector(double predicted_edge_px) {
+    const float decimate = full.params().quad_decimate;
+    if (predicted_edge_px >= kFineDetectorBelowEdgePx || decimate <= 1.0f)
+      return variant(region_detector, full, decimate);
+    return variant(fine, full, 1.0f);
+  }
+
+  // Acquisition at reduced resolution: the coarse pass over the whole frame,
+  // then the region around what it found at full resolution. nullopt when
+  // the coarse pass finds nothing.
+  Expected<std::optional<TagDetection>> acquire_coarse(const cv::Mat& image) {
+    const float decimate =
+        std::min(16.0f, full.params().quad_decimate * kAcquisitionDecimationFactor);
+    auto detector = variant(coarse, full, decimate);
+    if (!detector) return detector.error();
+    auto tags = (*detector)->detect(image);
+    if (!tags) return tags.error();
+    const TagDetection* tag = pick(*tags, {0, 0});
+    if (!tag) return std::optional<TagDetection>{};
+    const double e = std::sqrt(std::max(0.0, tag->area_px));
+    const double half = std::max(0.5 * params.min_roi_px, 0.5 * params.roi_scale * e);
+    const cv::Rect region =
+        cv::Rect(int(std::floor(tag->center_px.x - half)), int(std::floor(tag->center_px.y - half)),
+                 int(std::ceil(2 * half)), int(std::ceil(2 * half))) &
+        cv::Rect(0, 0, image.cols, image.rows);
+    auto fine_detector = roi_detector(e);
+    if (!fine_detector) return fine_detector.error();
+    auto refined = (*fine_detector)->detect(image, region);
+    if (!refined) return refined.error();
+    const TagDetection* best = pick(*refined, tag->center_px);
+    return std::optional<TagDetection>(best ? *best : *tag);
   }
 
   // Detections in `region` once dark lines narrower than the occluder
@@ -306,6 +348,14 @@ struct RobotTracker::Impl {
     }
     r.full_frame = true;
     r.search_px = frame;
+    auto acquired = acquire_coarse(image);
+    if (!acquired) return acquired.error();
+    if (*acquired) {
+      TrackResult d = decoded(image, **acquired, t);
+      d.full_frame = true;
+      d.search_px = frame;
+      return d;
+    }
     auto tags = full.detect(image);
     if (!tags) return tags.error();
     bool closed = false;
