@@ -125,9 +125,19 @@ void focal_sums(const PointCloud& cloud, DepthImage& img) {
   img.focal_ux = ux;
 }
 
-// Scatters the points' z into the depth image (the first point of a pixel
-// wins), in point order; returns false when the mean cannot be taken from
-// the two interleaved partial sums exactly (see sum_is_exact).
+// Pixels of the depth image that hold a z (not NaN).
+NADIR_VECTOR_CLONES
+std::size_t filled_pixels(const float* __restrict z, std::size_t n) {
+  std::size_t filled = 0;
+  for (std::size_t i = 0; i < n; ++i) filled += std::size_t(z[i] == z[i]);
+  return filled;
+}
+
+// Scatters the points' z into the depth image and sums them in two chains.
+// Stores blindly (the last point of a pixel wins) and counts afterwards:
+// when as many pixels are filled as points were stored, no pixel had two
+// and the image is the first-wins one. Returns false when that fails or the
+// mean cannot be taken from the two chains exactly (see sum_is_exact).
 bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
   const std::size_t w = std::size_t(img.width);
   const std::size_t np = cloud.points.size();
@@ -135,19 +145,17 @@ bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
   const unsigned width = unsigned(img.width), height = unsigned(img.height);
   double sum0 = 0, sum1 = 0;  // two chains, so the adds do not wait on each other
   std::size_t count = 0;
-  float z_min = std::numeric_limits<float>::max();
+  std::uint32_t min_bits = 0x7f7fffffu;  // positive floats order as their bits do
   const auto visit = [&](const CloudPoint& pt, double& sum) {
     const float zv = pt.z_m;
     // z is positive and finite exactly when its bits, as an unsigned
     // integer, are in [1, 0x7f7fffff] (+0 and the sign bit below and above).
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(zv);
     if (!(int(pt.row < height) & int(pt.col < width) & int(bits - 1u < 0x7f7fffffu))) return;
-    float& slot = z[std::size_t(pt.row) * w + pt.col];
-    if (slot == slot) return;  // a duplicate pixel: keep the first
-    slot = zv;
+    z[std::size_t(pt.row) * w + pt.col] = zv;
     sum += zv;
     ++count;
-    z_min = std::min(z_min, zv);
+    min_bits = std::min(min_bits, bits);
   };
   std::size_t k = 0;
   for (; k + 2 <= np; k += 2) {
@@ -156,15 +164,17 @@ bool scatter_depth(const PointCloud& cloud, float* z, DepthImage& img) {
   }
   if (k < np) visit(points[k], sum0);
   const std::size_t n = w * std::size_t(img.height);
-  img.holes = int(n - count);
+  const std::size_t filled = filled_pixels(z, n);
+  img.holes = int(n - filled);
   const double sum = sum0 + sum1;
   img.mean_z = count > 0 ? sum / double(count) : 0.0;
-  return sum_is_exact(count, z_min, sum);
+  return filled == count && sum_is_exact(count, std::bit_cast<float>(min_bits), sum);
 }
 
-// The mean in the order the points come (for clouds whose sum is not exact
-// in any order: z spanning many orders of magnitude).
-double sequential_mean_z(const PointCloud& cloud, float* z, std::size_t n) {
+// The first-wins image and the mean in point order, for clouds the fast
+// scatter cannot take: a pixel with two points, or z spanning so many orders
+// of magnitude that the sum depends on its order.
+double sequential_depth(const PointCloud& cloud, float* z, std::size_t n, DepthImage& img) {
   std::memset(static_cast<void*>(z), 0xff, n * sizeof(float));
   const std::size_t w = std::size_t(cloud.width);
   double z_sum = 0;
@@ -173,11 +183,12 @@ double sequential_mean_z(const PointCloud& cloud, float* z, std::size_t n) {
     if (pt.row >= cloud.height || pt.col >= cloud.width) continue;
     if (!std::isfinite(pt.z_m) || pt.z_m <= 0) continue;
     float& slot = z[std::size_t(pt.row) * w + pt.col];
-    if (slot == slot) continue;
+    if (slot == slot) continue;  // a duplicate pixel: keep the first
     slot = pt.z_m;
     z_sum += pt.z_m;
     ++count;
   }
+  img.holes = int(n - count);
   return count > 0 ? z_sum / double(count) : 0.0;
 }
 
@@ -191,7 +202,7 @@ DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer
   const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
   float* z = buffer.fill_bytes(n, 0xff);  // all bits set: a NaN
   img.z = z;
-  if (!scatter_depth(cloud, z, img)) img.mean_z = sequential_mean_z(cloud, z, n);
+  if (!scatter_depth(cloud, z, img)) img.mean_z = sequential_depth(cloud, z, n, img);
   focal_sums(cloud, img);
   return img;
 }
@@ -368,6 +379,18 @@ void rho_indices(const float* __restrict col, const float* __restrict row, std::
   for (std::size_t k = 0; k < n; ++k) idx[k] = int((col[k] * c + row[k] * s + offset) * inv_bin);
 }
 
+// plain = the sum of the four partial histograms; returns its largest bin.
+NADIR_VECTOR_CLONES
+std::uint32_t merge_partials(const std::uint32_t* __restrict h4, std::size_t n_rho,
+                             std::uint32_t* __restrict plain) {
+  std::uint32_t fullest = 0;
+  for (std::size_t r = 0; r < n_rho; ++r) {
+    plain[r] = h4[r] + h4[n_rho + r] + h4[2 * n_rho + r] + h4[3 * n_rho + r];
+    fullest = std::max(fullest, plain[r]);
+  }
+  return fullest;
+}
+
 // Votes every edge pixel at every angle and collects (score, cell) for the
 // cells scoring above min_votes, in cell order. A row whose fullest fine bin
 // times the window cannot pass min_votes is not scored at all.
@@ -403,11 +426,7 @@ void vote(const Edges& e, const Accumulator& acc, std::uint32_t min_votes,
       ++h4[3 * n_rho + std::size_t(idx[k + 3])];
     }
     for (; k < n; ++k) ++h4[idx[k]];
-    std::uint32_t fullest = 0;
-    for (std::size_t r = 0; r < n_rho; ++r) {
-      plain[r] = h4[r] + h4[n_rho + r] + h4[2 * n_rho + r] + h4[3 * n_rho + r];
-      fullest = std::max(fullest, plain[r]);
-    }
+    const std::uint32_t fullest = merge_partials(h4, n_rho, plain);
     if (std::uint64_t(fullest) * window <= min_votes) continue;
     // Sliding window one thesis rho bin wide.
     std::copy(plain, plain + n_rho, score);
