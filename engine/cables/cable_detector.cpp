@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/cables/cable_hough.h"
 #include "engine/common/scratch_memory.h"
 #include "engine/common/stopwatch.h"
 #include "engine/common/vector_clones.h"
@@ -18,14 +19,19 @@
 namespace nadir {
 namespace {
 
+using cable_hough::Accumulator;
+using cable_hough::accumulator_for;
+using cable_hough::Edges;
+using cable_hough::Line;
+using cable_hough::sort_candidates;
+using cable_hough::vote;
+
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Peaks this close to an already examined one (orientation, rho) are the same
 // line seen through neighbouring cells (the accumulator's "butterfly" around a
 // peak, and the cable's other edge): they are not examined again.
 constexpr double kSameLineDeg = 3.0;
 constexpr double kSameLinePx = 40.0;
-// Keeps pathological clouds (noise everywhere) bounded in time and memory.
-constexpr std::size_t kMaxCandidateCells = 50000;
 // The focal length is fitted on every 7th point: plenty for one number.
 constexpr std::size_t kFocalStride = 7;
 
@@ -37,27 +43,6 @@ struct DepthImage {
   double mean_z = 0;
   int holes = 0;
   double focal_uu = 0, focal_ux = 0;  // sums of the focal length fit
-};
-
-// Edge pixels as parallel arrays (the Hough loop streams over col/row).
-struct Edges {
-  std::vector<float> col, row, g_col, g_row, z;
-  std::size_t size() const { return col.size(); }
-  void clear() {
-    col.clear();
-    row.clear();
-    g_col.clear();
-    g_row.clear();
-    z.clear();
-  }
-};
-
-// A line with its normal angle in [0, 180) and a signed rho: one value per
-// line, which halves the voting against the thesis' [0, 360) x rho >= 0.
-struct Line {
-  double theta_deg = 0;
-  double rho_px = 0;
-  int votes = 0;
 };
 
 }  // namespace
@@ -72,11 +57,7 @@ struct CableScratch::Buffers {
   std::vector<float> vertical, g_col, g_row;  // one row: vertical sums, gradients
   std::vector<std::int32_t> keep;             // one row: edge or not
   Edges edges;
-  std::vector<int> rho_index;                                // per edge, for one angle
-  std::vector<float> cos_sin;                                // per angle
-  double table_step_deg = 0;                                 // the angle step cos_sin was made for
-  std::vector<std::uint32_t> partial, plain, score;          // one accumulator row
-  std::vector<std::pair<std::uint32_t, std::size_t>> cells;  // (score, cell) above min_votes
+  cable_hough::HoughScratch hough;
   std::vector<Line> examined;
   std::vector<int> hist;
 };
@@ -328,116 +309,6 @@ double thesis_rho_difference(const Line& a, const Line& b) {
   return std::abs(std::abs(a.rho_px) - std::abs(b.rho_px));
 }
 
-// The accumulator's geometry. It is voted one angle (row) at a time and only
-// the cells scoring above min_votes are kept, so it never exists whole.
-struct Accumulator {
-  int n_theta = 0, n_rho = 0;
-  double theta_step_deg = 0, rho_bin_px = 0, rho_offset_px = 0;
-  int window = 1;  // fine rho bins a line's score sums over
-
-  Line line(std::size_t cell, std::uint32_t score) const {
-    const int t = int(cell / std::size_t(n_rho)), r = int(cell % std::size_t(n_rho));
-    Line l;
-    l.theta_deg = t * theta_step_deg;
-    l.rho_px = (r + 0.5 * window) * rho_bin_px - rho_offset_px;
-    l.votes = int(score);
-    return l;
-  }
-};
-
-Accumulator accumulator_for(int width, int height, const CableParams& p) {
-  Accumulator acc;
-  const int sub_t = std::max(1, p.theta_subdivisions);
-  acc.window = std::max(1, p.rho_subdivisions);
-  const double diag = std::hypot(double(width), double(height));
-  acc.theta_step_deg = 360.0 / p.theta_bins / sub_t;
-  acc.n_theta = std::max(1, int(std::lround(180.0 / acc.theta_step_deg)));
-  acc.rho_bin_px = diag / p.rho_bins / acc.window;
-  // Signed rho over [0, 180) lies in [-(width - 1), diag].
-  acc.rho_offset_px = double(width) + acc.rho_bin_px;
-  acc.n_rho = int(std::ceil((diag + acc.rho_offset_px) / acc.rho_bin_px)) + acc.window + 2;
-  return acc;
-}
-
-// cos and sin (as floats) of every accumulator angle, kept while the angles
-// stay the same.
-void angle_table(const Accumulator& acc, CableScratch::Buffers& b) {
-  if (b.table_step_deg == acc.theta_step_deg && b.cos_sin.size() == 2 * std::size_t(acc.n_theta))
-    return;
-  b.table_step_deg = acc.theta_step_deg;
-  b.cos_sin.resize(2 * std::size_t(acc.n_theta));
-  for (int t = 0; t < acc.n_theta; ++t) {
-    b.cos_sin[2 * std::size_t(t)] = float(std::cos(t * acc.theta_step_deg * kDegToRad));
-    b.cos_sin[2 * std::size_t(t) + 1] = float(std::sin(t * acc.theta_step_deg * kDegToRad));
-  }
-}
-
-// The fine rho bin of every edge pixel at one angle.
-NADIR_VECTOR_CLONES
-void rho_indices(const float* __restrict col, const float* __restrict row, std::size_t n, float c,
-                 float s, float offset, float inv_bin, int* __restrict idx) {
-  for (std::size_t k = 0; k < n; ++k) idx[k] = int((col[k] * c + row[k] * s + offset) * inv_bin);
-}
-
-// plain = the sum of the four partial histograms; returns its largest bin.
-NADIR_VECTOR_CLONES
-std::uint32_t merge_partials(const std::uint32_t* __restrict h4, std::size_t n_rho,
-                             std::uint32_t* __restrict plain) {
-  std::uint32_t fullest = 0;
-  for (std::size_t r = 0; r < n_rho; ++r) {
-    plain[r] = h4[r] + h4[n_rho + r] + h4[2 * n_rho + r] + h4[3 * n_rho + r];
-    fullest = std::max(fullest, plain[r]);
-  }
-  return fullest;
-}
-
-// Votes every edge pixel at every angle and collects (score, cell) for the
-// cells scoring above min_votes, in cell order. A row whose fullest fine bin
-// times the window cannot pass min_votes is not scored at all.
-void vote(const Edges& e, const Accumulator& acc, std::uint32_t min_votes,
-          CableScratch::Buffers& b) {
-  b.cells.clear();
-  const std::size_t n = e.size(), n_rho = std::size_t(acc.n_rho);
-  b.rho_index.resize(n);
-  b.partial.resize(4 * n_rho);
-  b.plain.resize(n_rho);
-  b.score.resize(n_rho);
-  std::uint32_t* __restrict h4 = b.partial.data();
-  int* __restrict idx = b.rho_index.data();
-  std::uint32_t* __restrict plain = b.plain.data();
-  std::uint32_t* __restrict score = b.score.data();
-  const float* __restrict col = e.col.data();
-  const float* __restrict row = e.row.data();
-  const float inv_bin = float(1.0 / acc.rho_bin_px), offset = float(acc.rho_offset_px);
-  const std::size_t window = std::size_t(acc.window);
-  angle_table(acc, b);
-  for (int t = 0; t < acc.n_theta; ++t) {
-    const float c = b.cos_sin[2 * std::size_t(t)], s = b.cos_sin[2 * std::size_t(t) + 1];
-    // Two passes: the index computation vectorises, the scatter cannot.
-    rho_indices(col, row, n, c, s, offset, inv_bin, idx);
-    // Neighbouring edge pixels often share a bin: four histograms keep the
-    // increments independent of each other.
-    std::fill(h4, h4 + 4 * n_rho, 0u);
-    std::size_t k = 0;
-    for (; k + 4 <= n; k += 4) {
-      ++h4[idx[k]];
-      ++h4[n_rho + std::size_t(idx[k + 1])];
-      ++h4[2 * n_rho + std::size_t(idx[k + 2])];
-      ++h4[3 * n_rho + std::size_t(idx[k + 3])];
-    }
-    for (; k < n; ++k) ++h4[idx[k]];
-    const std::uint32_t fullest = merge_partials(h4, n_rho, plain);
-    if (std::uint64_t(fullest) * window <= min_votes) continue;
-    // Sliding window one thesis rho bin wide.
-    std::copy(plain, plain + n_rho, score);
-    for (std::size_t shift = 1; shift < window; ++shift)
-      for (std::size_t r = 0; r + shift < n_rho; ++r) score[r] += plain[r + shift];
-    const std::size_t base = std::size_t(t) * n_rho;
-    for (std::size_t r = 0; r < n_rho; ++r)
-      if (score[r] > min_votes) b.cells.emplace_back(score[r], base + r);
-  }
-}
-
 // Shape of a candidate line: is it one edge of a thin raised ridge?
 struct RidgeCheck {
   bool ok = false;
@@ -507,19 +378,6 @@ Cable make_cable(const Line& l, double partner_offset_px, CableClass cls, const 
   return cable;
 }
 
-// The candidate cells strongest first (ties: lower cell first), at most
-// kMaxCandidateCells of them.
-void sort_candidates(std::vector<std::pair<std::uint32_t, std::size_t>>& cells) {
-  auto stronger = [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  };
-  if (cells.size() > kMaxCandidateCells) {
-    std::nth_element(cells.begin(), cells.begin() + kMaxCandidateCells, cells.end(), stronger);
-    cells.resize(kMaxCandidateCells);
-  }
-  std::sort(cells.begin(), cells.end(), stronger);
-}
-
 // The thesis' vote rules over the candidates, strongest first, with the
 // ridge-shape check: the primary cable and at most one secondary.
 void choose_cables(const DepthImage& img, const Accumulator& acc, const CableParams& p,
@@ -536,7 +394,7 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
   const double focal = focal_px(img);
   bool have_primary = false;
   Line primary;
-  for (const auto& cell : b.cells) {
+  for (const auto& cell : b.hough.cells) {
     if (int(examined.size()) >= p.max_candidate_lines) break;
     const Line l = acc.line(cell.second, cell.first);
     bool seen = false;
@@ -596,8 +454,8 @@ CableDetection detect_cables(const PointCloud& cloud, const CableParams& p, Cabl
   out.edge_pixels = int(b.edges.size());
   if (b.edges.size() > 0) {
     const Accumulator acc = accumulator_for(img.width, img.height, p);
-    vote(b.edges, acc, std::uint32_t(std::max(0, p.min_votes)), b);
-    sort_candidates(b.cells);
+    vote(b.edges, acc, std::uint32_t(std::max(0, p.min_votes)), b.hough);
+    sort_candidates(b.hough.cells);
     choose_cables(img, acc, p, b, out);
   }
   out.elapsed_ms = clock.elapsed_ms();

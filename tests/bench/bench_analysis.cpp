@@ -142,6 +142,41 @@ void BM_Warm_Site(benchmark::State& state) {
 }
 BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
+// --- The memory floor: one read of the cloud's points. ----------------------
+// Every stage that visits the points pays at least this (7.4 MB at 24 bytes a
+// point): from the caches when the cloud is all the analysis touches, from
+// memory when something else ran in between (a capture's stereo matching,
+// another process), which is the analysis' usual case.
+float sum_z(const std::vector<CloudPoint>& points) {
+  float sum[4] = {0, 0, 0, 0};  // four chains, so that the adds do not set the pace
+  const std::size_t n = points.size() & ~std::size_t(3);
+  for (std::size_t i = 0; i < n; i += 4)
+    for (std::size_t k = 0; k < 4; ++k) sum[k] += points[i + k].z_m;
+  return sum[0] + sum[1] + sum[2] + sum[3];
+}
+
+void BM_Floor_ReadPointsCached(benchmark::State& state) {
+  measure(state, "floor_cached", [&] { benchmark::DoNotOptimize(sum_z(dense_cloud().points)); });
+}
+BENCHMARK(BM_Floor_ReadPointsCached)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+
+void BM_Floor_ReadPointsFromMemory(benchmark::State& state) {
+  std::vector<std::uint64_t> evict(std::size_t(64) << 17);  // 64 MiB, twice the L3
+  std::vector<double> cpu;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (std::uint64_t& v : evict) v += 1;  // pushes the cloud out of every cache
+    benchmark::DoNotOptimize(evict.data());
+    state.ResumeTiming();
+    const double t0 = thread_cpu_ms();
+    benchmark::DoNotOptimize(sum_z(dense_cloud().points));
+    cpu.push_back(thread_cpu_ms() - t0);
+  }
+  medians()["floor_memory"] = median(cpu);
+  state.counters["median_cpu_ms"] = medians()["floor_memory"];
+}
+BENCHMARK(BM_Floor_ReadPointsFromMemory)->Unit(benchmark::kMillisecond)->Iterations(30);
+
 // --- Nadir without a workspace: fresh scratch memory every call. -------------
 void BM_FreshMemory_WholeAnalysis(benchmark::State& state) {
   const AnalysisParams params;
@@ -256,6 +291,10 @@ void print_summary(const ColdFigures& cold) {
               m["warm_planes"] + m["warm_traversability"], m["thesis_planes_regions"]);
   std::printf("cables: Nadir warm %.2f ms, thesis' LineDetect %.1f ms\n", m["warm_cables"],
               m["thesis_lines"]);
+  std::printf(
+      "memory floor, one read of the cloud's points: %.2f ms from the caches, %.2f ms from "
+      "memory\n",
+      m["floor_cached"], m["floor_memory"]);
   std::printf("targets: warm <= 2 ms, cold nadir-cli total <= 5 ms, >= 100x the thesis\n");
 }
 

@@ -193,7 +193,7 @@ void frame_to_command(benchmark::State& state, bool tracker_path) {
   // 300 frames through the tracker; the full-frame baseline is slow enough
   // that 60 give its percentiles.
   const int sequence = tracker_path ? 300 : 60;
-  std::vector<double> latency;
+  std::vector<double> latency, cpu;  // wall and all threads' CPU, ms a frame
   int commands = 0;
   std::int64_t frames = 0;
   for (auto _ : state) {
@@ -208,6 +208,7 @@ void frame_to_command(benchmark::State& state, bool tracker_path) {
       const cv::Mat& frame = s.grey[frame_at(i)];
       const double t = double(i) / kFps;
       const Stopwatch watch;
+      const double c0 = process_cpu_ms();
       TagCorners corners{};
       bool seen = false;
       if (tracker_path) {
@@ -231,6 +232,7 @@ void frame_to_command(benchmark::State& state, bool tracker_path) {
         }
       benchmark::DoNotOptimize(cmd);
       latency.push_back(watch.elapsed_ms());
+      cpu.push_back(process_cpu_ms() - c0);
     }
   }
   auto& e =
@@ -238,6 +240,7 @@ void frame_to_command(benchmark::State& state, bool tracker_path) {
   e["p50_ms"] = percentile(latency, 0.5);
   e["p99_ms"] = percentile(latency, 0.99);
   e["max_ms"] = percentile(latency, 1.0);
+  e["p99_cpu_ms"] = percentile(cpu, 0.99);  // what the frame costs, whatever else runs
   state.counters["p50_ms"] = e["p50_ms"];
   state.counters["p99_ms"] = e["p99_ms"];
   state.counters["max_ms"] = e["max_ms"];
@@ -323,8 +326,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
         std::printf("first full-frame acquisition %s: median %.1f ms wall, %.1f ms CPU\n",
                     name.substr(12).c_str(), e["wall_ms"], e["cpu_ms"]);
       else
-        std::printf("frame -> command %s: p50 %.2f ms, p99 %.2f ms, max %.2f ms (wall)\n",
-                    name.c_str(), e["p50_ms"], e["p99_ms"], e["max_ms"]);
+        std::printf(
+            "frame -> command %s: p50 %.2f ms, p99 %.2f ms, max %.2f ms (wall); p99 %.2f ms CPU\n",
+            name.c_str(), e["p50_ms"], e["p99_ms"], e["max_ms"], e["p99_cpu_ms"]);
     }
     std::printf("targets: acquisition <= 20 ms at 1280x720, frame -> command p99 <= 10 ms\n");
   }
