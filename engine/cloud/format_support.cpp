@@ -190,10 +190,18 @@ bool size_in_limits(int width, int height) {
 
 }  // namespace
 
-std::optional<PixelProblem> find_pixel_problem(const PointCloud& cloud) {
-  if (cloud.points.empty()) return std::nullopt;
-  if (!size_in_limits(cloud.width, cloud.height)) return PixelProblem{0, false, 0};
+std::optional<PixelProblem> find_pixel_problem(const PointCloud& cloud, RgbImage* image) {
+  if (!size_in_limits(cloud.width, cloud.height))
+    return cloud.points.empty() ? std::nullopt : std::optional(PixelProblem{0, false, 0});
   const std::size_t w = std::size_t(cloud.width), h = std::size_t(cloud.height);
+  std::uint8_t* rgb = nullptr;
+  if (image) {
+    image->width = cloud.width;
+    image->height = cloud.height;
+    image->rgb.assign(w * h * 3, 0);
+    rgb = image->rgb.data();
+  }
+  if (cloud.points.empty()) return std::nullopt;
   // One bit a pixel: at most 12.5 MB at the size limit.
   std::vector<std::uint64_t> used((w * h + 63) / 64, 0);
   for (std::size_t k = 0; k < cloud.points.size(); ++k) {
@@ -207,6 +215,11 @@ std::optional<PixelProblem> find_pixel_problem(const PointCloud& cloud) {
       return PixelProblem{k, true, first};
     }
     used[pixel >> 6] |= bit;
+    if (rgb) {
+      rgb[3 * pixel] = p.r;
+      rgb[3 * pixel + 1] = p.g;
+      rgb[3 * pixel + 2] = p.b;
+    }
   }
   return std::nullopt;
 }

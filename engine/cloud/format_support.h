@@ -70,7 +70,10 @@ struct PixelProblem {
   bool duplicate = false;       // false: outside the image
   std::size_t first_index = 0;  // for a duplicate: the earlier point on that pixel
 };
-std::optional<PixelProblem> find_pixel_problem(const PointCloud& cloud);
+// With `image`, the same pass also draws the point colours into it (as
+// image_from_point_colours does): one pass over the points instead of two.
+// The image is complete only when no problem is returned.
+std::optional<PixelProblem> find_pixel_problem(const PointCloud& cloud, RgbImage* image = nullptr);
 // "pixel (row 3, column 9) is outside the 8 x 4 image" and the like;
 // noun is "point" or "vertex", numbered from 1 in the message.
 std::string describe_pixel_problem(const PointCloud& cloud, const PixelProblem& problem,

@@ -440,7 +440,9 @@ Expected<PointCloud> Parser::parse() {
                          std::to_string(cloud_io::kMaxImagePixels) + " pixels");
   }
   cloud.points = std::move(points_);
-  if (const auto problem = cloud_io::find_pixel_problem(cloud)) {
+  // The colour image is drawn in the pass that checks the pixels.
+  if (const auto problem =
+          cloud_io::find_pixel_problem(cloud, h_.has_colour ? &cloud.image : nullptr)) {
     const std::string what = cloud_io::describe_pixel_problem(cloud, *problem, "vertex");
     if (!h_.binary) return at_line(vertex_first_line_ + problem->index, what);
     const Element& v = h_.elements[h_.vertex];
@@ -448,7 +450,6 @@ Expected<PointCloud> Parser::parse() {
                                               : vertex_offsets_[problem->index];
     return at_offset(offset, what);
   }
-  if (h_.has_colour) cloud.image = cloud_io::image_from_point_colours(cloud);
   return cloud;
 }
 
