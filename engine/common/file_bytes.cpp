@@ -1,10 +1,7 @@
 // Whole-file reads (mapped, or one read) and atomic writes with clear errors.
 #include "engine/common/file_bytes.h"
 
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -14,72 +11,9 @@
 #include <system_error>
 #include <utility>
 
+#include "engine/common/input_file.h"
+
 namespace nadir {
-namespace {
-
-// An open file descriptor, closed on scope exit.
-struct OpenFile {
-  int fd = -1;
-  bool regular = false;
-  std::uint64_t size = 0;  // of a regular file
-  OpenFile() = default;
-  OpenFile(OpenFile&& o) noexcept : fd(std::exchange(o.fd, -1)), regular(o.regular), size(o.size) {}
-  OpenFile& operator=(OpenFile&&) = delete;
-  ~OpenFile() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
-Error limit_error(const std::string& path, std::uint64_t size, std::uint64_t max_bytes) {
-  return Error{path + ": file is " + std::to_string(size) + " bytes, more than the limit of " +
-               std::to_string(max_bytes)};
-}
-
-// The one place every read opens its file and checks what it is.
-Expected<OpenFile> open_for_reading(const std::string& path, std::uint64_t max_bytes) {
-  OpenFile f;
-  f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (f.fd < 0) return Error{path + ": cannot open: " + std::strerror(errno)};
-  struct stat st {};
-  if (::fstat(f.fd, &st) != 0) return Error{path + ": cannot read: " + std::strerror(errno)};
-  if (S_ISDIR(st.st_mode)) return Error{path + ": is a directory"};
-  f.regular = S_ISREG(st.st_mode);
-  if (f.regular) {
-    f.size = std::uint64_t(st.st_size);
-    if (f.size > max_bytes) return limit_error(path, f.size, max_bytes);
-  }
-  return f;
-}
-
-// Everything from fd into out (the whole regular file, or up to EOF).
-Status read_all(const OpenFile& f, const std::string& path, std::uint64_t max_bytes,
-                std::string& out) {
-  if (f.regular) {
-    out.resize(std::size_t(f.size));
-    std::size_t got = 0;
-    while (got < out.size()) {
-      const ssize_t n = ::read(f.fd, out.data() + got, out.size() - got);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        return Error{path + ": read failed" +
-                     (n < 0 ? std::string(": ") + std::strerror(errno) : "")};
-      got += std::size_t(n);
-    }
-    return Ok{};
-  }
-  char buffer[65536];  // a pipe or a device: no size to ask for
-  for (;;) {
-    const ssize_t n = ::read(f.fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return Error{path + ": read failed: " + std::strerror(errno)};
-    if (n == 0) return Ok{};
-    if (out.size() + std::size_t(n) > max_bytes)
-      return limit_error(path, out.size() + std::size_t(n), max_bytes);
-    out.append(buffer, std::size_t(n));
-  }
-}
-
-}  // namespace
 
 FileBytes::FileBytes(FileBytes&& other) noexcept { *this = std::move(other); }
 
@@ -105,34 +39,38 @@ void FileBytes::release() {
 }
 
 Expected<FileBytes> map_file_bytes(const std::string& path, std::uint64_t max_bytes) {
-  auto f = open_for_reading(path, max_bytes);
+  // The input-file checks: a regular file only, never a FIFO or a device.
+  auto f = InputFile::open(path);
   if (!f) return f.error();
   FileBytes bytes;
-  if (f->regular && f->size > 0) {
-    void* p = ::mmap(nullptr, std::size_t(f->size), PROT_READ, MAP_PRIVATE, f->fd, 0);
+  const std::uint64_t size = f->size_bytes();
+  if (size > 0 && size <= max_bytes) {
+    void* p = ::mmap(nullptr, std::size_t(size), PROT_READ, MAP_PRIVATE, f->fd(), 0);
     if (p != MAP_FAILED) {
-      ::madvise(p, std::size_t(f->size), MADV_SEQUENTIAL);  // read once, front to back
+      ::madvise(p, std::size_t(size), MADV_SEQUENTIAL);  // read once, front to back
       bytes.data_ = static_cast<const char*>(p);
-      bytes.size_ = std::size_t(f->size);
+      bytes.size_ = std::size_t(size);
       bytes.mapped_ = true;
       return bytes;
     }
   }
-  if (Status s = read_all(*f, path, max_bytes, bytes.owned_); !s) return s.error();
+  // Too large (read_all names the limit), empty, or not mappable: one read.
+  auto read = f->read_all(path, max_bytes);
+  if (!read) return read.error();
+  bytes.owned_ = std::move(*read);
   bytes.data_ = bytes.owned_.data();
   bytes.size_ = bytes.owned_.size();
   return bytes;
 }
 
 Expected<std::string> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
-  auto f = open_for_reading(path, max_bytes);
+  auto f = InputFile::open(path);  // a FIFO would hang; a directory is no file
   if (!f) return f.error();
-  std::string bytes;
-  if (Status s = read_all(*f, path, max_bytes, bytes); !s) return s.error();
-  return bytes;
+  return f->read_all(path, max_bytes);
 }
 
 Status write_file_atomically(const std::string& path, std::string_view bytes) {
+  if (Status s = check_output_path(path); !s) return s;  // never rename over a device
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
