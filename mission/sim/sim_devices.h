@@ -1,14 +1,20 @@
 // SimDevices: the simulated world behind the mission's device interfaces —
-// the UAV and winch (Vehicle), the stereo rig (StereoSource, through the real
-// stereo pipeline) and the nadir camera with the tag tracker (TrackSource).
-// The embedded default: a whole mission runs with no hardware.
+// the UAV and winch (VehicleLink), the stereo rig (StereoSource, through the
+// real stereo pipeline) and the nadir camera with the tag tracker
+// (TrackSource). The embedded default: a whole mission runs with no
+// hardware. Or the cameras alone, rendering from the pose a vehicle link
+// reports (the simulated vehicle runs as its own process: sim-vehicle).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/common/expected.h"
+#include "engine/sim/world.h"
+#include "mission/mavlink/sim_robot_report.h"
 #include "mission/mission.h"
 
 namespace nadir {
@@ -19,9 +25,22 @@ struct SimDevicesOptions {
   bool vibration = false;
 };
 
+// A vehicle in another process: its link, where it reports the simulated
+// robot, and how to drive that robot.
+struct RemoteSimVehicle {
+  VehicleLink* link = nullptr;
+  std::function<std::optional<mavlink::SimRobotReport>()> robot;
+  std::function<void(double forward_m_s, double turn_deg_s)> drive;
+};
+
 class SimDevices {
  public:
+  // Everything in process.
   static Expected<std::unique_ptr<SimDevices>> create(const SimDevicesOptions& options);
+  // The cameras only, over the same scene (and seed) as the remote vehicle's:
+  // every capture renders from the pose and robot the link last reported.
+  static Expected<std::unique_ptr<SimDevices>> create_cameras(const SimDevicesOptions& options,
+                                                              RemoteSimVehicle vehicle);
   virtual ~SimDevices() = default;
 
   virtual MissionDevices devices() = 0;
@@ -31,5 +50,8 @@ class SimDevices {
   // The scene as JSON, for the mission's record.
   virtual std::string scene_json() const = 0;
 };
+
+// The scene's world, as both the in-process devices and sim-vehicle build it.
+Expected<sim::World> build_sim_world(const SimDevicesOptions& options);
 
 }  // namespace nadir

@@ -23,6 +23,7 @@ class FakeVehicle : public VehicleLink {
   VehicleState state() const override { return state_; }
   void command_yaw(double yaw_deg) override { state_.commanded_yaw_deg = yaw_deg; }
   void command_lower(bool lower) override { lowering_ = lower; }
+  void command_retract() override { lowering_ = false; }
   // Moves there at once: the tests are about the mission, not flight.
   void command_centering(double north_m, double east_m) override {
     last_centering_north_m = north_m;
