@@ -15,6 +15,7 @@ std::string link_unusable_reason(const VehicleState& state) {
                   state.link.heartbeat_age_s);
     return text;
   }
+  if (!state.link.armed) return "vehicle is disarmed";
   if (!state.link.guided)
     return "vehicle is in " +
            (state.link.mode.empty() ? std::string("an unknown") : state.link.mode) +

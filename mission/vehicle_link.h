@@ -34,6 +34,9 @@ struct VehicleState {
   double commanded_yaw_deg = 0;  // the last yaw command
   bool link_ok = true;           // a live link: heartbeats arrive (in-process: always)
   bool robot_on_ground = false;  // touch-down reported by the tether tension
+  // The vehicle's own clock when it reported this (its boot time, s; in
+  // process: the simulated time). A mission flown over a link can run on it.
+  double time_s = 0;
   LinkQuality link;
 };
 

@@ -4,6 +4,7 @@
 // takes only as long as its rendering and analysis.
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "db/replay_timeline.h"
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
+#include "mission/sim/linked_sim.h"
 #include "mission/sim/sim_devices.h"
 #include "mission/sim/sim_mission_info.h"
 #include "mission/step_guidance.h"
@@ -35,6 +37,11 @@ struct MissionOptions {
   double max_time_s = 900;
   std::int64_t resume_id = 0;  // continue this mission after a crash
   std::int64_t close_id = 0;   // end this mission as "interrupted"
+  std::string vehicle;         // a MAVLink vehicle (udp://...) instead of the in-process one
+  double link_wait_s = 30;
+  // With a vehicle behind a link, the mission clock follows the vehicle's:
+  // how far it moved this tick (the default: a fixed tick, as fast as it goes).
+  std::function<double(double tick_s)> tick_dt;
   CLI::Option* operator_option = nullptr;
 };
 
@@ -98,6 +105,7 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
 
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive);
+int run_linked_mission(const MissionOptions& o);
 int resume_mission(const MissionOptions& o);
 int close_interrupted(const MissionOptions& o);
 
@@ -109,6 +117,7 @@ int run_mission(const MissionOptions& o) {
     return fail_bad_input(
         "mission: only simulated missions run headless; pass --sim "
         "(real devices are driven from the console: nadir --help)");
+  if (!o.vehicle.empty()) return run_linked_mission(o);
   if (o.resume_id != 0) return resume_mission(o);
   auto sim = SimDevices::create({o.scene, o.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
@@ -155,7 +164,7 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
           g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
       if (operator_turn && !ask_operator(mission, sim)) mission.abort("operator input closed");
     }
-    clock.advance(kTickS);
+    clock.advance(o.tick_dt ? o.tick_dt(kTickS) : kTickS);
     mission.update();
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
@@ -166,6 +175,39 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
   if (!o.json_out.empty())
     if (Status s = write_json(o.json_out, summary); !s) return fail_bad_input(s.error().message);
   return mission.model().state == MissionState::Done ? kExitOk : kExitInternal;
+}
+
+// The simulated cameras here, the vehicle behind a MAVLink link (sim-vehicle),
+// the mission on the wall clock.
+int run_linked_mission(const MissionOptions& o) {
+  if (o.resume_id != 0)
+    return fail_bad_input("mission: --resume with --vehicle is not supported yet");
+  mavlink::MavlinkLinkOptions link_options;
+  const double opened_s = mavlink::MavlinkVehicleLink::now_s();
+  link_options.on_event = [opened_s](const VehicleLinkEvent& e) {
+    std::fprintf(stderr, "%s\n", link_event_line(e, opened_s).c_str());
+  };
+  std::fprintf(stderr, "Waiting for the vehicle on %s ...\n", o.vehicle.c_str());
+  auto linked = open_linked_sim(o.vehicle, {o.scene, o.seed, false}, link_options, o.link_wait_s);
+  if (!linked) return fail_bad_input(linked.error().message);
+  const std::string archive = o.db.empty() ? default_archive_path() : o.db;
+  if (Status s = ensure_parent_directory(archive); !s) return fail_bad_input(s.error().message);
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) return fail_bad_input(store.error().message);
+  ManualClock clock;
+  MissionConfig config;
+  config.operator_name = o.operator_name;
+  if (o.automatic) config.control_period_s = 0.5;
+  Mission mission(linked->devices->devices(), **store, clock, config, /*synchronous_work=*/true);
+  const MissionInfo info =
+      sim_mission_info("sim-vehicle", o.scene, o.seed, config, *linked->devices);
+  if (Status s = mission.open(info); !s) return fail_bad_input(s.error().message);
+  LinkedMissionClock vehicle_clock(*linked->link);
+  MissionOptions linked_options = o;
+  linked_options.tick_dt = [&vehicle_clock](double tick_s) {
+    return vehicle_clock.next_dt_s(tick_s);
+  };
+  return drive_mission(mission, *linked->devices, clock, **store, linked_options, archive);
 }
 
 // A mission the archive still has as in progress, or why it cannot continue.
@@ -296,6 +338,13 @@ const RegisterCommand kMission{
                      "from its last state");
       sub.add_option("--close-interrupted", o->close_id,
                      "end mission ID of --db, recorded as in progress, as \"interrupted\"");
+      sub.add_option("--vehicle", o->vehicle,
+                     "fly a MAVLink 2 vehicle over UDP instead of the in-process one: "
+                     "udp://HOST:PORT listens there (as QGroundControl on 14550); with --sim the "
+                     "simulator's cameras render from the pose it reports (nadir-cli sim-vehicle)");
+      sub.add_option("--link-wait-s", o->link_wait_s,
+                     "with --vehicle: how long to wait for the vehicle's first heartbeat")
+          ->capture_default_str();
       return [o] { return run_mission(*o); };
     }};
 

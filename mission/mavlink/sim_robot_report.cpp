@@ -15,6 +15,7 @@ DebugFloatArray encode_sim_robot(const SimRobotReport& r) {
   m.data[1] = float(r.east_m);
   m.data[2] = float(r.north_m);
   m.data[3] = float(r.heading_deg);
+  m.data[4] = r.lockstep ? 1.0f : 0.0f;
   return m;
 }
 
@@ -30,6 +31,7 @@ std::optional<SimRobotReport> decode_sim_robot(const DebugFloatArray& m) {
   r.east_m = m.data[1];
   r.north_m = m.data[2];
   r.heading_deg = m.data[3];
+  r.lockstep = m.data[4] != 0;
   return r;
 }
 
@@ -46,6 +48,18 @@ ManualControl encode_sim_robot_drive(const SimRobotDrive& d) {
 
 SimRobotDrive decode_sim_robot_drive(const ManualControl& m) {
   return {m.x / 1000.0 * kSimRobotFullSpeedMS, m.r / 1000.0 * kSimRobotFullTurnDegS};
+}
+
+NamedValueFloat encode_sim_step(double vehicle_time_s) {
+  NamedValueFloat m;
+  m.time_boot_ms = std::uint32_t(std::llround(std::clamp(vehicle_time_s, 0.0, 4.0e6) * 1000));
+  m.name = kSimStepName;
+  return m;
+}
+
+std::optional<double> decode_sim_step(const NamedValueFloat& m) {
+  if (m.name != kSimStepName) return std::nullopt;
+  return m.time_boot_ms * 1e-3;
 }
 
 }  // namespace nadir::mavlink

@@ -23,6 +23,7 @@ struct SimRobotReport {
   double time_s = 0;  // the simulator's clock
   int state = 0;      // 0 stowed on the UAV, 1 hanging on the tether, 2 on the ground
   double east_m = 0, north_m = 0, heading_deg = 0;  // base centre (world frame)
+  bool lockstep = false;  // the simulator advances only when asked (SIM_STEP)
 };
 
 DebugFloatArray encode_sim_robot(const SimRobotReport& report);
@@ -34,5 +35,11 @@ struct SimRobotDrive {
 };
 ManualControl encode_sim_robot_drive(const SimRobotDrive& drive);
 SimRobotDrive decode_sim_robot_drive(const ManualControl& message);
+
+// Lockstep (tests): "advance the simulated world to this time of its clock"
+// as a NAMED_VALUE_FLOAT "SIM_STEP" whose time_boot_ms is the target.
+inline constexpr const char* kSimStepName = "SIM_STEP";
+NamedValueFloat encode_sim_step(double vehicle_time_s);
+std::optional<double> decode_sim_step(const NamedValueFloat& message);
 
 }  // namespace nadir::mavlink

@@ -26,6 +26,7 @@ VehicleState SimVehicle::state() const {
   s.pose = pose_record(shared_.world);
   s.commanded_yaw_deg = shared_.world.uav.yaw_target_deg();
   s.robot_on_ground = shared_.world.robot.state() == sim::RobotState::kOnGround;
+  s.time_s = shared_.world.uav.time_s();
   s.link.heartbeat_seen = true;
   s.link.heartbeat_age_s = 0;
   s.link.guided = true;
