@@ -50,27 +50,30 @@ int run_sim_vehicle(const SimVehicleOptions& o) {
   options.telemetry_hz = o.telemetry_hz;
   options.lockstep = o.lockstep;
   SimAutopilot autopilot(std::move(world).value(), options);
+  char speed[32];
+  std::snprintf(speed, sizeof speed, "speed x%g", o.speed);
   std::fprintf(stderr,
                "sim-vehicle: scene %s seed %llu; ArduPilot copter (system %d) in %s, %s %s "
                "(local port %d), %s\n",
                o.scene.c_str(), (unsigned long long)o.seed, int(options.sysid), o.mode.c_str(),
                endpoint->mode == mavlink::UdpMode::Connect ? "sending to" : "listening on",
-               o.url.c_str(), socket->local_port(),
-               o.lockstep ? "lockstep" : ("speed x" + std::to_string(o.speed)).c_str());
+               o.url.c_str(), socket->local_port(), o.lockstep ? "lockstep" : speed);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const double start = wall_s();
-  double last = start;
+  double last = start, running_s = 0;
   std::vector<std::uint8_t> datagram;
-  while (!g_stop && (o.duration_s <= 0 || last - start < o.duration_s)) {
+  while (!g_stop && (o.duration_s <= 0 || running_s < o.duration_s)) {
     socket->wait_readable(5);
     const double now = wall_s();
     for (int n = 0; n < 64 && socket->receive(datagram, 0); ++n)
       autopilot.on_datagram(datagram.data(), datagram.size(), now);
     // A process that was stopped (SIGSTOP) resumes where it was: the world
     // does not jump over the pause.
-    autopilot.step(std::min(now - last, 0.1) * o.speed);
+    const double dt = std::min(now - last, 0.1);
+    autopilot.step(dt * o.speed);
+    running_s += dt;
     last = now;
     autopilot.tick(now);
     for (const auto& d : autopilot.take_outgoing()) socket->send(d.data(), d.size());
@@ -78,11 +81,12 @@ int run_sim_vehicle(const SimVehicleOptions& o) {
       std::fprintf(stderr, "[%7.1f s] %s\n", autopilot.sim_time_s(), line.c_str());
   }
   const mavlink::ParserStats& s = autopilot.parser_stats();
-  std::fprintf(stderr,
-               "sim-vehicle: stopped after %.1f s (simulated %.1f s); received %llu frames, "
-               "dropped %llu\n",
-               last - start, autopilot.sim_time_s(), (unsigned long long)s.frames,
-               (unsigned long long)s.dropped());
+  std::fprintf(
+      stderr,
+      "sim-vehicle: stopped after %.1f s running (simulated %.1f s); received %llu frames, "
+      "dropped %llu\n",
+      running_s, autopilot.sim_time_s(), (unsigned long long)s.frames,
+      (unsigned long long)s.dropped());
   return kExitOk;
 }
 

@@ -64,9 +64,11 @@ Expected<UdpEndpoint> parse_udp_url(std::string_view url, UdpMode default_mode) 
   e.host = std::string(rest.substr(0, colon));
   const std::string_view port = rest.substr(colon + 1);
   const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), e.port);
-  if (ec != std::errc() || end != port.data() + port.size() || e.port < 1 || e.port > 65535)
+  // Port 0 (listening only): any free port, as tests want it.
+  const int lowest = e.mode == UdpMode::Listen ? 0 : 1;
+  if (ec != std::errc() || end != port.data() + port.size() || e.port < lowest || e.port > 65535)
     return Error{"vehicle link '" + e.url + "': port '" + std::string(port) +
-                 "' is not a number in 1..65535"};
+                 "' is not a number in " + std::to_string(lowest) + "..65535"};
   if (e.mode == UdpMode::Connect && e.host.empty())
     return Error{"vehicle link '" + e.url + "': sending needs a host"};
   return e;
