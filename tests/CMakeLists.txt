@@ -35,6 +35,9 @@ nadir_test(mission nadir_mission_sim nadir_mission_camera nadir_experiments)
 nadir_test(db nadir_db nadir_mission_sim)
 nadir_test(experiments nadir_experiments)
 nadir_test(mavlink nadir_mission_mavlink nadir_mission_sim)
+# Whole missions over a loopback socket against sim-vehicle: a minute of
+# wall time (real-time flight). Label mavlink_e2e: `ctest -LE mavlink_e2e`.
+nadir_test(mavlink_e2e nlohmann_json::nlohmann_json)
 if(NADIR_BUILD_CONSOLE)
   nadir_test(ui nadir_ui)
   add_subdirectory(gui)
@@ -46,7 +49,7 @@ if(NADIR_FUZZ)
 endif()
 
 # These suites run the real binaries.
-foreach(t test_cli test_sim test_experiments test_mavlink)
+foreach(t test_cli test_sim test_experiments test_mavlink test_mavlink_e2e)
   if(TARGET ${t})
     add_dependencies(${t} nadir-cli)
   endif()
