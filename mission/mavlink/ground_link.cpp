@@ -103,11 +103,14 @@ void GroundLink::on_frame(const Frame& f, double now_s) {
   if (const auto h = decode_heartbeat(f)) {
     if (f.compid == vehicle_compid_) on_heartbeat(f, *h, now_s);
   } else if (const auto a = decode_attitude(f)) {
+    if (!std::isfinite(a->roll_rad) || !std::isfinite(a->pitch_rad) || !std::isfinite(a->yaw_rad))
+      return;  // a broken sensor reading must not become the vehicle's pose
     pose_.roll_deg = a->roll_rad * 180 / M_PI;
     pose_.pitch_deg = a->pitch_rad * 180 / M_PI;
     pose_.yaw_deg = std::fmod(a->yaw_rad * 180 / M_PI + 360.0, 360.0);
     vehicle_time_s_ = a->time_boot_ms * 1e-3;
   } else if (const auto p = decode_local_position_ned(f)) {
+    if (!std::isfinite(p->x_m) || !std::isfinite(p->y_m) || !std::isfinite(p->z_m)) return;
     pose_.north_m = p->x_m;
     pose_.east_m = p->y_m;
     pose_.altitude_m = -p->z_m;
@@ -170,6 +173,7 @@ void GroundLink::on_heartbeat(const Frame&, const Heartbeat& h, double now_s) {
 }
 
 void GroundLink::on_winch_status(const WinchStatus& w) {
+  if (!std::isfinite(w.line_length_m) || !std::isfinite(w.tension_kg)) return;
   have_winch_ = true;
   line_length_m_ = w.line_length_m;
   tension_kg_ = w.tension_kg;

@@ -118,6 +118,11 @@ void SimAutopilot::on_command(const CommandLong& c) {
     ack(c.command, kResultUnsupported);
     return;
   }
+  for (float p : c.params)
+    if (!std::isfinite(p)) {
+      ack(c.command, kResultFailed);  // a NaN angle or length is no command
+      return;
+    }
   if (!guided()) {
     ack(c.command, kResultDenied);
     text(kSeverityWarning, "Command denied: not in GUIDED");

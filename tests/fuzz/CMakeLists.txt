@@ -1,4 +1,4 @@
-# libFuzzer targets for the cloud file readers (only with -DNADIR_FUZZ=ON and
+# libFuzzer targets for the cloud file readers and the MAVLink parser (only with -DNADIR_FUZZ=ON and
 # clang). dev.sh finds the targets by the add_nadir_fuzzer lines below and
 # runs build-fuzz/fuzz/<target> on a copy of tests/fuzz/seeds/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -14,15 +14,32 @@ file(GLOB nadir_fuzz_sources CONFIGURE_DEPENDS
 add_library(nadir_cloud_fuzzing STATIC ${nadir_fuzz_sources})
 target_compile_options(nadir_cloud_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${NADIR_FUZZ_FLAGS})
 
-# add_nadir_fuzzer(NAME SOURCE) builds one libFuzzer executable into
-# ${CMAKE_BINARY_DIR}/fuzz.
+# The MAVLink codec and the ground station's protocol (no sockets, no threads).
+set(nadir_mavlink_fuzz_sources
+    ${PROJECT_SOURCE_DIR}/mission/vehicle_link.cpp)
+foreach(f mavlink_crc message_table payload frame parser messages sim_robot_report
+          link_quality_meter ground_link ground_link_commands)
+  list(APPEND nadir_mavlink_fuzz_sources ${PROJECT_SOURCE_DIR}/mission/mavlink/${f}.cpp)
+endforeach()
+add_library(nadir_mavlink_fuzzing STATIC ${nadir_mavlink_fuzz_sources})
+target_compile_options(nadir_mavlink_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${NADIR_FUZZ_FLAGS})
+target_link_libraries(nadir_mavlink_fuzzing PUBLIC nlohmann_json::nlohmann_json)
+
+# add_nadir_fuzzer(NAME SOURCE [LIBRARY]) builds one libFuzzer executable
+# into ${CMAKE_BINARY_DIR}/fuzz, linked with the instrumented LIBRARY
+# (default: the cloud readers).
 function(add_nadir_fuzzer name source)
+  set(library nadir_cloud_fuzzing)
+  if(ARGC GREATER 2)
+    set(library ${ARGV2})
+  endif()
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${NADIR_FUZZ_FLAGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer ${NADIR_FUZZ_FLAGS})
-  target_link_libraries(${name} PRIVATE nadir_cloud_fuzzing)
+  target_link_libraries(${name} PRIVATE ${library})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endfunction()
 
 add_nadir_fuzzer(fuzz_thesis_reader fuzz_thesis_reader.cpp)
 add_nadir_fuzzer(fuzz_ply_reader fuzz_ply_reader.cpp)
+add_nadir_fuzzer(fuzz_mavlink_parser fuzz_mavlink_parser.cpp nadir_mavlink_fuzzing)
