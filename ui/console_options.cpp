@@ -18,6 +18,14 @@ std::optional<ConsoleOptions> parse_console_options(int argc, const char* const*
                  "Mission archive (SQLite); default $XDG_DATA_HOME/nadir/missions.db");
   app.add_option("--operator", o.operator_name, "Operator name stored with every decision")
       ->capture_default_str();
+  app.add_option("--vehicle", o.vehicle,
+                 "Fly a MAVLink 2 vehicle over UDP: udp://HOST:PORT listens there (QGroundControl "
+                 "listens on 0.0.0.0:14550), udpout://HOST:PORT sends; e.g. nadir-cli sim-vehicle")
+      ->check([](const std::string& url) -> std::string {
+        for (const char* scheme : {"udp://", "udpin://", "udpout://"})
+          if (url.rfind(scheme, 0) == 0) return "";
+        return "expected udp://HOST:PORT (or udpin://, udpout://)";
+      });
   app.add_option("--nadir-camera", o.nadir_camera,
                  "Track with this camera: /dev/videoN (V4L2) or a folder of frames");
   app.add_option("--nadir-hfov-deg", o.nadir_hfov_deg, "Its horizontal field of view")

@@ -13,8 +13,13 @@ struct ConsoleOptions {
   std::uint64_t seed = 1;
   std::string db_path;  // empty: default_archive_path()
   std::string operator_name = "operator";
+  // A MAVLink 2 vehicle over UDP instead of the in-process one:
+  // udp://HOST:PORT listens there (as QGroundControl on 14550), udpout://
+  // sends. Without real cameras, the simulator's render from its pose
+  // (nadir-cli sim-vehicle on the other end).
+  std::string vehicle;
   // A real nadir camera ("/dev/videoN") or a folder of frames for the Track
-  // step; the rest of the mission stays simulated (there is no vehicle link).
+  // step; the rest of the mission stays simulated unless --vehicle is given.
   std::string nadir_camera;
   double nadir_hfov_deg = 60;
   // A real stereo rig for the captures: its calibration and the left/right

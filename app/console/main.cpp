@@ -19,6 +19,7 @@
 #include "mission/camera/camera_track_source.h"
 #include "mission/clock.h"
 #include "mission/mission.h"
+#include "mission/sim/linked_sim.h"
 #include "mission/sim/sim_devices.h"
 #include "mission/sim/sim_mission_info.h"
 #include "ui/console.h"
@@ -149,13 +150,37 @@ int run_supervisor(const nadir::ui::ConsoleOptions& options) {
   return 0;
 }
 
+// The simulated devices, or with --vehicle the MAVLink link (kept in `link`)
+// and the simulator's cameras posed from it. Never waits for the vehicle:
+// the vehicle panel shows the link coming up (or not).
+nadir::Expected<std::unique_ptr<nadir::SimDevices>> open_devices(
+    const nadir::ui::ConsoleOptions& options,
+    std::unique_ptr<nadir::mavlink::MavlinkVehicleLink>& link) {
+  using namespace nadir;
+  const SimDevicesOptions scene{options.scene, options.seed, false};
+  if (options.vehicle.empty()) return SimDevices::create(scene);
+  mavlink::MavlinkLinkOptions link_options;
+  const double opened_s = mavlink::MavlinkVehicleLink::now_s();
+  link_options.on_event = [opened_s](const VehicleLinkEvent& e) {
+    std::fprintf(stderr, "nadir: %s\n", link_event_line(e, opened_s).c_str());
+  };
+  auto linked = open_linked_sim(options.vehicle, scene, link_options, /*wait_s=*/0);
+  if (!linked) return linked.error();
+  link = std::move(linked->link);
+  return std::move(linked->devices);
+}
+
 int run_operator(const nadir::ui::ConsoleOptions& options) {
   using namespace nadir;
   // Devices and archive before the window: their errors are plain messages.
-  auto sim = SimDevices::create({options.scene, options.seed, false});
+  std::unique_ptr<mavlink::MavlinkVehicleLink> link;  // outlives the devices that use it
+  auto sim = open_devices(options, link);
   if (!sim) {
-    std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(),
-                 sim.error().message.c_str());
+    if (options.vehicle.empty())
+      std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(),
+                   sim.error().message.c_str());
+    else
+      std::fprintf(stderr, "nadir: %s\n", sim.error().message.c_str());
     return 2;
   }
   const std::string archive =

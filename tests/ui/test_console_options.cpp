@@ -45,6 +45,18 @@ TEST(ConsoleOptions, Defaults) {
   EXPECT_EQ(p.output, "");
 }
 
+TEST(ConsoleOptions, Vehicle) {
+  EXPECT_EQ(parse({}).options->vehicle, "");
+  const Parsed p = parse({"--vehicle", "udp://0.0.0.0:14550"});
+  ASSERT_TRUE(p.options) << p.output;
+  EXPECT_EQ(p.options->vehicle, "udp://0.0.0.0:14550");
+  EXPECT_TRUE(parse({"--vehicle", "udpout://192.168.4.1:14550"}).options);
+  const Parsed bad = parse({"--vehicle", "serial:/dev/ttyUSB0"});
+  EXPECT_FALSE(bad.options);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("udp://HOST:PORT"), std::string::npos) << bad.output;
+}
+
 TEST(ConsoleOptions, Values) {
   const Parsed p =
       parse({"--scene", "ridge", "--seed", "18446744073709551615", "--db", "/tmp/x/missions.db",
