@@ -41,8 +41,27 @@ struct VehicleState {
 };
 
 // Commands are accepted and the vehicle can be trusted to report them: the
-// link is alive and the vehicle is in a mode that takes this console's
+// link is alive and the vehicle is armed in a mode that takes this console's
 // commands. The mission must not lower, move or yaw the vehicle otherwise.
+//
+// What a mission flying over a link must do (the in-process simulator never
+// loses its link, so nothing here changes an in-process mission):
+//  - Record take_link_events() on every update: a warning event as an alarm
+//    (key "link:<kind>"), the others as notes, with their data_json.
+//  - Before a step commands the vehicle (Rotate's yaw, Lower's move and
+//    winch, Track's centering), require link_usable(); otherwise do not
+//    command, show link_unusable_reason() and hold the step.
+//  - While !state().link_ok: hold. Do not advance Lower on robot_on_ground
+//    or Rotate on the yaw (the state is stale), do not count the step's
+//    timeouts, do not start captures (their pose would be stale). Resume
+//    when link_ok returns; a lowering in progress resumes by itself (the
+//    link keeps the request; the winch stopped within one lease).
+//  - On a ModeChanged warning (the vehicle left GUIDED) during Lower: the
+//    lowering was cancelled; ask the operator to confirm, then call
+//    command_lower(true) again once link_usable().
+//  - Refuse to start Lower without link_usable() (the site move and the
+//    first lease would be refused anyway, but the operator must be told
+//    before, not after).
 bool link_usable(const VehicleState& state);
 // Why not, in plain words ("" when usable).
 std::string link_unusable_reason(const VehicleState& state);

@@ -39,6 +39,10 @@ void MavlinkVehicleLink::flush_locked() {
     if (options_.on_event) options_.on_event(e);
     events_.push_back(std::move(e));
   }
+  // Nobody collecting them (a mission that does not record link events):
+  // keep the newest, do not grow without bound.
+  if (events_.size() > kMaxKeptEvents)
+    events_.erase(events_.begin(), events_.end() - long(kMaxKeptEvents));
 }
 
 void MavlinkVehicleLink::run() {

@@ -58,6 +58,7 @@ class MavlinkVehicleLink : public VehicleLink {
   void run();
   void flush_locked();
 
+  static constexpr std::size_t kMaxKeptEvents = 10000;
   UdpSocket socket_;
   MavlinkLinkOptions options_;
   int local_port_ = 0;

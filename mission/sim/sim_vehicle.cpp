@@ -48,6 +48,7 @@ void SimVehicle::record(VehicleCommand command, const std::string& text) {
   e.text = text + " (in-process simulator)";
   e.data_json = nlohmann::json{{"command", vehicle_command_name(command)}}.dump();
   events_.push_back(std::move(e));
+  if (events_.size() > 10000) events_.erase(events_.begin());  // nobody collects them
 }
 
 std::vector<VehicleLinkEvent> SimVehicle::take_link_events() {
