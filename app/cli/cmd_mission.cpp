@@ -178,7 +178,7 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
 }
 
 // The simulated cameras here, the vehicle behind a MAVLink link (sim-vehicle),
-// the mission on the wall clock.
+// the mission on the vehicle's clock.
 int run_linked_mission(const MissionOptions& o) {
   if (o.resume_id != 0)
     return fail_bad_input("mission: --resume with --vehicle is not supported yet");
