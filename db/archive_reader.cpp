@@ -250,7 +250,8 @@ Status ArchiveReader::Impl::load_track_samples(std::int64_t mission_id, Archived
 Status ArchiveReader::Impl::load_telemetry(std::int64_t mission_id, ArchivedMission& m) {
   return for_each_row(
       "SELECT seq, t_s, east_m, north_m, altitude_m, yaw_deg, roll_deg, pitch_deg, tether_m, "
-      "commanded_yaw_deg, link_ok, robot_on_ground FROM telemetry WHERE mission_id = ?1 "
+      "commanded_yaw_deg, link_ok, robot_on_ground, mode, guided, armed, heartbeat_age_s, "
+      "message_rate_hz, loss_percent FROM telemetry WHERE mission_id = ?1 "
       "ORDER BY seq",
       [mission_id](SqliteStatement& s) { s.bind(1, mission_id); },
       [&](const SqliteStatement& s) {
@@ -267,6 +268,12 @@ Status ArchiveReader::Impl::load_telemetry(std::int64_t mission_id, ArchivedMiss
         t.commanded_yaw_deg = s.column_double(9);
         t.link_ok = s.column_int64(10) != 0;
         t.robot_on_ground = s.column_int64(11) != 0;
+        t.mode = s.column_text(12);
+        t.guided = s.column_int64(13) != 0;
+        t.armed = s.column_int64(14) != 0;
+        t.heartbeat_age_s = s.column_double(15);
+        t.message_rate_hz = s.column_double(16);
+        t.loss_percent = s.column_double(17);
         m.telemetry.push_back(t);
       });
 }

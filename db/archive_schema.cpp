@@ -162,7 +162,13 @@ CREATE TABLE telemetry (
   tether_m REAL NOT NULL,
   commanded_yaw_deg REAL NOT NULL,
   link_ok INTEGER NOT NULL,
-  robot_on_ground INTEGER NOT NULL
+  robot_on_ground INTEGER NOT NULL,
+  mode TEXT NOT NULL,
+  guided INTEGER NOT NULL,
+  armed INTEGER NOT NULL,
+  heartbeat_age_s REAL NOT NULL,
+  message_rate_hz REAL NOT NULL,
+  loss_percent REAL NOT NULL
 );
 CREATE INDEX telemetry_by_mission ON telemetry(mission_id, seq);
 CREATE TABLE frames (

@@ -16,6 +16,7 @@ inline constexpr const char* kTrackLost = "track-lost";
 inline constexpr const char* kHiddenCable = "hidden-cable";       // :view:cable
 inline constexpr const char* kSiteNearCable = "site-near-cable";  // :row:col
 inline constexpr const char* kUnsafeMove = "unsafe-move";         // :cell (old) or :hazard
+inline constexpr const char* kVehicleLink = "link";  // :what the link reported ("link:link lost")
 
 // "prefix:a:b"
 inline std::string with(const char* prefix, int a) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "engine/common/angles.h"
 #include "engine/image/image_io.h"
@@ -32,7 +33,17 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
 }
 
 TelemetryRecord telemetry_record(double t_s, const VehicleState& v) {
-  return {t_s, v.pose, v.commanded_yaw_deg, v.link_ok, v.robot_on_ground};
+  return {t_s,
+          v.pose,
+          v.commanded_yaw_deg,
+          v.link_ok,
+          v.robot_on_ground,
+          v.link.mode,
+          v.link.guided,
+          v.link.armed,
+          v.link.heartbeat_age_s,
+          v.link.message_rate_hz,
+          v.link.loss_percent};
 }
 
 // A frame for the archive: scaled to at most max_width_px, as JPEG.
@@ -199,6 +210,16 @@ bool Mission::confirm() {
       return true;
     case MissionState::ChooseSite:
       return accept_site();
+    case MissionState::Lower: {
+      if (model_.lower.phase != ev::LowerPhase::Paused || !link_ready()) return false;
+      record(model_.operator_name + " resumed the lowering",
+             ev::OperatorDecision{ev::Decision::ResumeLowering, ""});
+      ev::LowerProgress resumed = model_.lower;
+      resumed.phase = ev::LowerPhase::PayingOut;
+      record("Paying out the tether again", resumed);
+      devices_.vehicle->command_lower(true);
+      return true;
+    }
     case MissionState::Track:
       return finish();
     default:
@@ -310,7 +331,10 @@ void Mission::update() {
   vehicle_ = devices_.vehicle->state();
   model_.t_s = now_s();
   record_telemetry_if_due();
+  record_link_events();
   collect_capture();
+  if (hold_for_link(dt)) return;
+  if (capture_pending_) start_capture(std::exchange(capture_pending_, 0));
   switch (model_.state) {
     case MissionState::Rotate:
       update_rotate();
@@ -332,7 +356,45 @@ void Mission::record_telemetry_if_due() {
   record("", ev::Telemetry{vehicle_});
 }
 
+void Mission::record_link_events() {
+  for (VehicleLinkEvent& e : devices_.vehicle->take_link_events()) {
+    const bool warning = e.warning;
+    const std::string text = e.text, kind = link_event_kind_name(e.kind);
+    const bool left_guided = e.kind == LinkEventKind::ModeChanged && warning;
+    record(text, ev::LinkReport{std::move(e)});
+    if (warning)
+      raise_alarm(std::string(alarm_key::kVehicleLink) + ":" + kind, AlarmSeverity::Warning, text);
+    // Out of GUIDED the link cancelled the lowering: the operator resumes it.
+    if (left_guided && model_.state == MissionState::Lower &&
+        model_.lower.phase == ev::LowerPhase::PayingOut) {
+      ev::LowerProgress paused = model_.lower;
+      paused.phase = ev::LowerPhase::Paused;
+      record("Lowering paused: the vehicle left the guided mode (Enter resumes)", paused);
+    }
+  }
+}
+
+// Without a live link the vehicle's state is stale: no step may act on it,
+// and the step's timeouts stand still until the link is back.
+bool Mission::hold_for_link(double dt_s) {
+  const bool lost =
+      !vehicle_.link_ok && !is_terminal(model_.state) && model_.state != MissionState::Idle;
+  if (lost != holding_) {
+    holding_ = lost;
+    record(lost ? "Holding: " + link_unusable_reason(vehicle_) : "Vehicle link back; continuing",
+           ev::Note{});
+  }
+  if (!lost) return false;
+  state_entered_s_ += std::max(0.0, dt_s);
+  yaw_within_since_s_ = -1;
+  return true;
+}
+
 void Mission::start_capture(int index) {
+  if (!vehicle_.link_ok) {
+    capture_pending_ = index;  // its pose would be stale: taken once the link is back
+    return;
+  }
   capture_work_ = std::make_unique<CaptureWork>();
   capture_work_->index = index;
   record("", ev::CaptureStarted{index});
@@ -382,12 +444,17 @@ void Mission::collect_capture() {
 void Mission::command_rotation() {
   const double target = wrap_heading_deg(vehicle_.pose.yaw_deg + config_.rotation_deg);
   record(format("Turning to yaw %.1f deg", target), ev::RotationCommanded{target});
-  devices_.vehicle->command_yaw(target);
+  yaw_commanded_ = false;
   yaw_within_since_s_ = -1;
   yaw_timed_out_ = false;
 }
 
 void Mission::update_rotate() {
+  if (!yaw_commanded_) {
+    if (!link_ready()) return;  // the link says why (a refused or lost event)
+    devices_.vehicle->command_yaw(model_.rotation_target_yaw_deg);
+    yaw_commanded_ = true;
+  }
   const double error =
       std::abs(wrap_heading_deg(vehicle_.pose.yaw_deg - model_.rotation_target_yaw_deg));
   if (error <= config_.yaw_tolerance_deg) {
@@ -448,13 +515,17 @@ void Mission::start_lowering() {
   record(format("Moving %.2f m to hover over the site", distance_m),
          ev::LowerProgress{ev::LowerPhase::MovingToSite, site.east_m, site.north_m, distance_m,
                            p.tether_m});
-  devices_.vehicle->command_centering(site.north_m - p.north_m, site.east_m - p.east_m);
+  move_commanded_ = false;
 }
 
 void Mission::update_lower() {
   const VehiclePoseRecord& p = vehicle_.pose;
   ev::LowerProgress progress = model_.lower;
-  if (progress.phase == ev::LowerPhase::MovingToSite &&
+  if (progress.phase == ev::LowerPhase::MovingToSite && !move_commanded_ && link_ready()) {
+    devices_.vehicle->command_move_to(progress.site_north_m, progress.site_east_m);
+    move_commanded_ = true;
+  }
+  if (progress.phase == ev::LowerPhase::MovingToSite && move_commanded_ && link_ready() &&
       std::hypot(progress.site_east_m - p.east_m, progress.site_north_m - p.north_m) <=
           config_.site_tolerance_m) {
     devices_.vehicle->command_lower(true);
@@ -519,7 +590,7 @@ void Mission::collect_track() {
   record_track_sample(obs);
   // Keep the robot under the UAV. The command is relative, deadbanded and
   // rate-limited by the tracker, and winds down to zero when the tag is lost.
-  devices_.vehicle->command_centering(obs.command_north_m, obs.command_east_m);
+  if (link_ready()) devices_.vehicle->command_centering(obs.command_north_m, obs.command_east_m);
 }
 
 void Mission::record_track_sample(const TrackObservation& obs) {
@@ -575,7 +646,7 @@ Status Mission::resume(const RecordedMission& recorded) {
   state_entered_s_ = now_s();
   if (model_.state == MissionState::Rotate) {
     // Same target as before the interruption, not another 45 degrees.
-    devices_.vehicle->command_yaw(model_.rotation_target_yaw_deg);
+    yaw_commanded_ = false;
     yaw_within_since_s_ = -1;
     yaw_timed_out_ = false;
   } else if (!is_terminal(model_.state) && model_.state != MissionState::Idle &&

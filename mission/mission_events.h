@@ -82,7 +82,9 @@ struct SiteOverridden {
   std::vector<std::string> overridden;  // the checks that failed
   int row = -1, col = -1;
 };
-enum class LowerPhase { None, MovingToSite, PayingOut, TouchedDown };
+// Paused: the vehicle stopped taking commands while paying out (it left
+// GUIDED); the operator confirms before the tether is paid out again.
+enum class LowerPhase { None, MovingToSite, PayingOut, Paused, TouchedDown };
 struct LowerProgress {
   LowerPhase phase = LowerPhase::None;
   double site_east_m = 0, site_north_m = 0;  // world frame
@@ -101,7 +103,15 @@ struct AlarmAcknowledged {
   int alarm_id = 0;
   std::string by;
 };
-enum class Decision { Start, RetryCapture, RetryRotation, Finish, Abort, CloseInterrupted };
+enum class Decision {
+  Start,
+  RetryCapture,
+  RetryRotation,
+  ResumeLowering,
+  Finish,
+  Abort,
+  CloseInterrupted
+};
 struct OperatorDecision {
   Decision decision = Decision::Start;
   std::string reason;  // Abort
@@ -129,6 +139,11 @@ struct TrackLost {
   double since_s = 0;  // mission time of the last detection
 };
 struct TrackRegained {};
+// What the vehicle link did: a command sent, acknowledged, rejected, timed
+// out or refused; the link lost or regained; the vehicle's mode or message.
+struct LinkReport {
+  VehicleLinkEvent event;
+};
 struct MissionResumed {
   MissionState state = MissionState::Idle;
 };
@@ -142,7 +157,7 @@ using EventPayload =
                  ev::SiteRefused, ev::SiteAccepted, ev::SiteOverridden, ev::LowerProgress,
                  ev::AlarmRaised, ev::AlarmAcknowledged, ev::OperatorDecision, ev::OperatorChanged,
                  ev::SettingsChanged, ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost,
-                 ev::TrackRegained, ev::MissionResumed, ev::Note>;
+                 ev::TrackRegained, ev::LinkReport, ev::MissionResumed, ev::Note>;
 
 struct MissionEvent {
   double t_s = 0;  // mission time

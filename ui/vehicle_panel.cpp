@@ -83,6 +83,13 @@ void VehiclePanel::draw(const MissionModel& m, const Rect& r) {
     ImGui::TextColored(ok ? kGreenText : kRedText, "%s", ok ? good : bad);
   };
   status("Link", v.link_ok, "ok", "LOST");
+  if (!v.link.endpoint.empty() || !v.link.mode.empty()) {
+    ImGui::TextColored(
+        kDimText, "  %s %s%s, %.0f msg/s, %.0f %% lost, heartbeat %s",
+        v.link.mode.empty() ? "--" : v.link.mode.c_str(), v.link.armed ? "armed" : "disarmed",
+        v.link.guided ? "" : " (not guided)", v.link.message_rate_hz, v.link.loss_percent,
+        v.link.heartbeat_age_s < 0 ? "never" : text("%.1f s ago", v.link.heartbeat_age_s).c_str());
+  }
   status("Stereo", !alarm_open(m, alarm_key::kCaptureFailed), "ok", "capture failed");
   status("Nadir camera", !alarm_open(m, alarm_key::kCameraLost), "ok", "lost");
   ImGui::End();
