@@ -142,8 +142,9 @@ Status SqliteMissionStore::Impl::prepare_statements() {
        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)"},
       {&insert_telemetry,
        "INSERT INTO telemetry (mission_id, seq, t_s, east_m, north_m, altitude_m, yaw_deg, "
-       "roll_deg, pitch_deg, tether_m, commanded_yaw_deg, link_ok, robot_on_ground) VALUES "
-       "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)"},
+       "roll_deg, pitch_deg, tether_m, commanded_yaw_deg, link_ok, robot_on_ground, mode, guided, "
+       "armed, heartbeat_age_s, message_rate_hz, loss_percent) VALUES "
+       "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)"},
       {&insert_frame, "INSERT INTO frames (mission_id, seq, t_s, jpeg) VALUES (?1, ?2, ?3, ?4)"},
   };
   for (const Entry& entry : entries) {
@@ -271,6 +272,12 @@ Status SqliteMissionStore::Impl::write(std::int64_t mission_id, std::int64_t seq
   s.bind(11, r.commanded_yaw_deg);
   s.bind(12, static_cast<std::int64_t>(r.link_ok ? 1 : 0));
   s.bind(13, static_cast<std::int64_t>(r.robot_on_ground ? 1 : 0));
+  s.bind(14, r.mode);
+  s.bind(15, static_cast<std::int64_t>(r.guided ? 1 : 0));
+  s.bind(16, static_cast<std::int64_t>(r.armed ? 1 : 0));
+  s.bind(17, r.heartbeat_age_s);
+  s.bind(18, r.message_rate_hz);
+  s.bind(19, r.loss_percent);
   return s.run();
 }
 

@@ -69,6 +69,8 @@ const char* decision_name(ev::Decision d) {
       return "retry_capture";
     case ev::Decision::RetryRotation:
       return "retry_rotation";
+    case ev::Decision::ResumeLowering:
+      return "resume_lowering";
     case ev::Decision::Finish:
       return "finish";
     case ev::Decision::Abort:
@@ -80,10 +82,8 @@ const char* decision_name(ev::Decision d) {
 }
 
 ev::Decision decision_from_name(const std::string& name) {
-  for (ev::Decision d :
-       {ev::Decision::Start, ev::Decision::RetryCapture, ev::Decision::RetryRotation,
-        ev::Decision::Finish, ev::Decision::Abort, ev::Decision::CloseInterrupted})
-    if (name == decision_name(d)) return d;
+  for (int d = 0; d <= int(ev::Decision::CloseInterrupted); ++d)
+    if (name == decision_name(ev::Decision(d))) return ev::Decision(d);
   throw DecodeError{"unknown decision \"" + name + "\""};
 }
 
@@ -95,6 +95,8 @@ const char* lower_phase_name(ev::LowerPhase p) {
       return "moving_to_site";
     case ev::LowerPhase::PayingOut:
       return "paying_out";
+    case ev::LowerPhase::Paused:
+      return "paused";
     case ev::LowerPhase::TouchedDown:
       return "touched_down";
   }
@@ -102,9 +104,8 @@ const char* lower_phase_name(ev::LowerPhase p) {
 }
 
 ev::LowerPhase lower_phase_from_name(const std::string& name) {
-  for (ev::LowerPhase p : {ev::LowerPhase::None, ev::LowerPhase::MovingToSite,
-                           ev::LowerPhase::PayingOut, ev::LowerPhase::TouchedDown})
-    if (name == lower_phase_name(p)) return p;
+  for (int p = 0; p <= int(ev::LowerPhase::TouchedDown); ++p)
+    if (name == lower_phase_name(ev::LowerPhase(p))) return ev::LowerPhase(p);
   throw DecodeError{"unknown lowering phase \"" + name + "\""};
 }
 
@@ -140,6 +141,7 @@ NADIR_EVENT_KIND(TrackSample, "track_sample", Note);
 NADIR_EVENT_KIND(NadirFrame, "nadir_frame", Note);
 NADIR_EVENT_KIND(TrackLost, "track_lost", Note);
 NADIR_EVENT_KIND(TrackRegained, "track_regained", Note);
+NADIR_EVENT_KIND(LinkReport, "vehicle_link", Note);
 NADIR_EVENT_KIND(MissionResumed, "mission_resumed", Note);
 NADIR_EVENT_KIND(Note, "note", Note);
 #undef NADIR_EVENT_KIND
@@ -329,6 +331,44 @@ ev::SettingsChanged from_data(const json& j, Tag<ev::SettingsChanged>) {
 
 json to_data(const ev::TrackLost& e) { return {{"since_s", e.since_s}}; }
 ev::TrackLost from_data(const json& j, Tag<ev::TrackLost>) { return {field<double>(j, "since_s")}; }
+
+json to_data(const ev::LinkReport& r) {
+  const VehicleLinkEvent& e = r.event;
+  json data = json::parse(e.data_json, nullptr, false);
+  return {{"link_t_s", e.t_s},
+          {"kind", link_event_kind_name(e.kind)},
+          {"command", e.has_command ? json(vehicle_command_name(e.command)) : json(nullptr)},
+          {"attempts", e.attempts},
+          {"result", e.result},
+          {"warning", e.warning},
+          {"details", data.is_discarded() ? json::object() : data}};
+}
+ev::LinkReport from_data(const json& j, Tag<ev::LinkReport>) {
+  VehicleLinkEvent e;
+  e.t_s = field<double>(j, "link_t_s");
+  const std::string kind = field<std::string>(j, "kind");
+  bool known = false;
+  for (int k = 0; k <= int(LinkEventKind::VehicleText); ++k)
+    if (kind == link_event_kind_name(LinkEventKind(k))) {
+      e.kind = LinkEventKind(k);
+      known = true;
+    }
+  if (!known) throw DecodeError{"unknown link event \"" + kind + "\""};
+  if (j.contains("command") && !j["command"].is_null()) {
+    const std::string command = field<std::string>(j, "command");
+    for (int c = 0; c <= int(VehicleCommand::Move); ++c)
+      if (command == vehicle_command_name(VehicleCommand(c))) {
+        e.has_command = true;
+        e.command = VehicleCommand(c);
+      }
+    if (!e.has_command) throw DecodeError{"unknown vehicle command \"" + command + "\""};
+  }
+  e.attempts = field<int>(j, "attempts");
+  e.result = field<std::string>(j, "result");
+  e.warning = field<bool>(j, "warning");
+  e.data_json = field_or<json>(j, "details", json::object()).dump();
+  return {e};
+}
 
 json to_data(const ev::MissionResumed& e) { return {{"state", mission_state_name(e.state)}}; }
 ev::MissionResumed from_data(const json& j, Tag<ev::MissionResumed>) {

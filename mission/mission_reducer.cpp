@@ -89,6 +89,7 @@ struct Reducer {
   void operator()(const ev::SiteAccepted&) {}
   void operator()(const ev::OperatorDecision&) {}
   void operator()(const ev::MissionResumed&) {}
+  void operator()(const ev::LinkReport&) {}
   void operator()(const ev::Note&) {}
 };
 

@@ -23,6 +23,7 @@ class FakeVehicle : public VehicleLink {
   VehicleState state() const override { return state_; }
   void command_yaw(double yaw_deg) override { state_.commanded_yaw_deg = yaw_deg; }
   void command_lower(bool lower) override { lowering_ = lower; }
+  void command_retract() override { lowering_ = false; }
   // Moves there at once: the tests are about the mission, not flight.
   void command_centering(double north_m, double east_m) override {
     last_centering_north_m = north_m;
@@ -47,9 +48,17 @@ class FakeVehicle : public VehicleLink {
   VehicleState state_ = [] {
     VehicleState s;
     s.pose.altitude_m = 2.5;
+    s.link = {true, 0, 10, 0, 0, 0, 0, true, true, "GUIDED", "fake"};
     return s;
   }();
   bool lowering_ = false;
+
+ public:
+  // The link as a test wants it (lost, out of GUIDED, ...).
+  void set_link(bool ok, bool guided = true) {
+    state_.link_ok = ok;
+    state_.link.guided = guided;
+  }
 };
 
 // One elevated cable of world bearing `cable_bearing_deg`; stereo misses it
