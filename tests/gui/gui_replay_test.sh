@@ -42,10 +42,18 @@ while :; do  # the row of the mission: its green "completed"
 done
 click_at 600 "$row_y"
 # Held as a person presses it: the list reads Enter from ImGui's key state,
-# which misses a press and release within one frame (xdotool's tap).
-DISPLAY=$DISP xdotool keydown --window "$WIN" Return || fail "xdotool keydown Return"
-sleep 0.25
-DISPLAY=$DISP xdotool keyup --window "$WIN" Return || fail "xdotool keyup Return"
+# which misses a press and release within one frame (xdotool's tap). On a
+# loaded machine a frame can outlast the hold, so the press is repeated (as a
+# person would press again) until the mission opens.
+for attempt in 1 2 3; do
+  DISPLAY=$DISP xdotool keydown --window "$WIN" Return || fail "xdotool keydown Return"
+  sleep 0.6
+  DISPLAY=$DISP xdotool keyup --window "$WIN" Return || fail "xdotool keyup Return"
+  t0=$EPOCHREALTIME
+  until [[ $(state_of "$(title)") != missions ]] || older_than "$t0" 15; do sleep 0.3; done
+  [[ $(state_of "$(title)") != missions ]] && break
+  log "Enter press $attempt did not open the mission; pressing again"
+done
 pointer_away
 wait_state Idle
 [[ $(title) == "Nadir replay - Idle - mission $MISSION" ]] || fail "replay title '$(title)'"

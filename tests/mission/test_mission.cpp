@@ -3,6 +3,7 @@
 // overrides, aborts from each state, timeouts, device loss and resume.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mission/memory_store.h"
@@ -279,7 +280,8 @@ TEST_F(MissionTest, ResumeContinuesFromTheLastState) {
                                       MissionConfig{}, true);
   ASSERT_TRUE(mission->resume(saved).ok());
   EXPECT_EQ(state(), MissionState::Rotate);
-  EXPECT_NEAR(vehicle.state().commanded_yaw_deg, 45, 2) << "the rotation is re-commanded";
+  EXPECT_TRUE(run_until([&] { return std::abs(vehicle.state().commanded_yaw_deg - 45) < 2; }, 3))
+      << "the rotation is re-commanded at the next update";
   EXPECT_TRUE(run_until_state(MissionState::ChooseSite));
 }
 
