@@ -62,6 +62,129 @@ json corners_json(const TagCorners& c) {
   return out;
 }
 
+Expected<std::optional<CameraIntrinsics>> load_intrinsics(const std::string& path) {
+  if (path.empty()) return std::optional<CameraIntrinsics>{};
+  if (Status s = require_regular_file(path); !s) return s.error();
+  auto k = load_camera_intrinsics(path);
+  if (!k) return k.error();
+  return std::optional<CameraIntrinsics>{*k};
+}
+
+void print_table_header(FILE* table, const TrackOptions& opt, bool assumed_camera) {
+  std::fprintf(
+      table, "%s tags%s, %.3f m between the detection corners (--tag-size-m)\n", opt.family.c_str(),
+      opt.tag_id >= 0 ? (" with id " + std::to_string(opt.tag_id)).c_str() : "", opt.tag_size_m);
+  if (assumed_camera)
+    std::fprintf(table,
+                 "no --intrinsics: assuming a pinhole camera, principal point at the image "
+                 "centre, horizontal field of view %.1f deg (--hfov-deg)\n",
+                 opt.hfov_deg);
+  std::fprintf(table,
+               "per tag: centre (px), edge (px), decision margin; range by the pose method and "
+               "by the area method; offset x (right) / y (down) of the camera axis by the pose "
+               "method\n");
+}
+
+// The intrinsics an image is measured with: the file's (which must be for
+// this image size) or a pinhole camera from the field of view.
+Expected<CameraIntrinsics> intrinsics_for(const cv::Mat& image, const std::string& path,
+                                          const std::optional<CameraIntrinsics>& from_file,
+                                          const TrackOptions& opt) {
+  if (!from_file) {
+    auto assumed = CameraIntrinsics::from_hfov(image.cols, image.rows, opt.hfov_deg);
+    if (!assumed) return Error{"--hfov-deg: " + assumed.error().message};
+    return *assumed;
+  }
+  const CameraIntrinsics& k = *from_file;
+  if (k.width != image.cols || k.height != image.rows)
+    return Error{path + ": image is " + std::to_string(image.cols) + "x" +
+                 std::to_string(image.rows) + " but " + opt.intrinsics_path + " is for " +
+                 std::to_string(k.width) + "x" + std::to_string(k.height)};
+  return k;
+}
+
+// One detection measured both ways: its JSON object and its table line.
+std::pair<json, std::string> measure_detection(const TagDetection& d, const cv::Mat& image,
+                                               const CameraIntrinsics& k, double tag_size_m) {
+  json dj = {{"id", d.id},
+             {"hamming", d.hamming},
+             {"corners", corners_json(d.corners_px)},
+             {"center_px", {d.center_px.x, d.center_px.y}},
+             {"area_px", d.area_px},
+             {"margin", d.decision_margin}};
+  auto area = estimate_range_from_area(d.area_px, d.center_px, image.cols, image.rows, k.hfov_deg(),
+                                       tag_size_m);
+  dj["area_method"] =
+      area ? json{{"range_m", area->range_m}, {"offset_m", {area->offset_x_m, area->offset_y_m}}}
+           : json{{"error", area.error().message}};
+  auto pose = estimate_tag_pose(d.corners_px, k, tag_size_m);
+  dj["pose_method"] = pose ? json{{"range_m", pose->range_m},
+                                  {"offset_m", {pose->offset_x_m, pose->offset_y_m}},
+                                  {"tilt_deg", pose->tilt_deg},
+                                  {"tilt_ambiguous", pose->tilt_ambiguous}}
+                           : json{{"error", pose.error().message}};
+  char line[240];
+  if (pose && area)
+    std::snprintf(line, sizeof line,
+                  "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  range %6.2f m "
+                  "(area %6.2f m)  offset %+6.2f %+6.2f m\n",
+                  d.id, d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
+                  pose->range_m, area->range_m, pose->offset_x_m, pose->offset_y_m);
+  else
+    std::snprintf(line, sizeof line,
+                  "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  no range: %s\n",
+                  d.id, d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
+                  (pose ? area.error() : pose.error()).message.c_str());
+  return {std::move(dj), line};
+}
+
+// One image: decoded, detected, every tag measured; its lines go to the table.
+Expected<json> track_image(const std::string& path, TagDetector& detector,
+                           const std::optional<CameraIntrinsics>& from_file,
+                           const TrackOptions& opt, FILE* table, int& tags_found) {
+  Stopwatch total;
+  auto decoded = read_image(path, ImageColor::Gray);
+  if (!decoded) return decoded.error();
+  const cv::Mat& image = decoded->image;
+  auto k = intrinsics_for(image, path, from_file, opt);
+  if (!k) return k.error();
+  Stopwatch detect_clock;
+  auto found = detector.detect(image);
+  const double detect_ms = detect_clock.elapsed_ms();
+  if (!found) return Error{path + ": " + found.error().message};
+
+  json detections = json::array();
+  std::string lines;
+  for (const TagDetection& d : *found) {
+    auto [dj, line] = measure_detection(d, image, *k, opt.tag_size_m);
+    lines += line;
+    detections.push_back(std::move(dj));
+  }
+  tags_found += int(found->size());
+  std::fprintf(table, "%s (%dx%d): %zu tag%s, detection %.1f ms\n%s", printable_text(path).c_str(),
+               image.cols, image.rows, found->size(), found->size() == 1 ? "" : "s", detect_ms,
+               lines.c_str());
+  return json{{"path", path},
+              {"width", image.cols},
+              {"height", image.rows},
+              {"detections", std::move(detections)},
+              {"timings_ms", {{"detect", detect_ms}, {"total", total.elapsed_ms()}}}};
+}
+
+json camera_json(const std::optional<CameraIntrinsics>& from_file, const TrackOptions& opt) {
+  if (!from_file)
+    return {{"assumed", true},
+            {"model",
+             "pinhole, principal point at the image centre, focal length from the horizontal "
+             "field of view"},
+            {"hfov_deg", opt.hfov_deg}};
+  const CameraIntrinsics& k = *from_file;
+  return {{"assumed", false}, {"source", opt.intrinsics_path},
+          {"fx", k.fx},       {"fy", k.fy},
+          {"cx", k.cx},       {"cy", k.cy},
+          {"width", k.width}, {"height", k.height}};
+}
+
 int run(const TrackOptions& opt) {
   if (Status s = check_output_paths({opt.json_out}); !s) return fail_bad_input(s.error().message);
   auto inputs = list_inputs(opt.input);
@@ -74,126 +197,30 @@ int run(const TrackOptions& opt) {
   if (params.quad_decimate > 1.0f) params.refine_edges = true;
   auto detector = TagDetector::create(params);
   if (!detector) return fail_bad_input(detector.error().message);
+  auto file_intrinsics = load_intrinsics(opt.intrinsics_path);
+  if (!file_intrinsics) return fail_bad_input(file_intrinsics.error().message);
 
-  std::optional<CameraIntrinsics> file_intrinsics;
-  if (!opt.intrinsics_path.empty()) {
-    if (Status s = require_regular_file(opt.intrinsics_path); !s)
-      return fail_bad_input(s.error().message);
-    auto k = load_camera_intrinsics(opt.intrinsics_path);
-    if (!k) return fail_bad_input(k.error().message);
-    file_intrinsics = *k;
-  }
   // The table goes to stdout once every image is done, unless the JSON does.
   BufferedReport report;
-  FILE* table = report.file();
-  std::fprintf(
-      table, "%s tags%s, %.3f m between the detection corners (--tag-size-m)\n", opt.family.c_str(),
-      opt.tag_id >= 0 ? (" with id " + std::to_string(opt.tag_id)).c_str() : "", opt.tag_size_m);
-  if (!file_intrinsics)
-    std::fprintf(table,
-                 "no --intrinsics: assuming a pinhole camera, principal point at the image "
-                 "centre, horizontal field of view %.1f deg (--hfov-deg)\n",
-                 opt.hfov_deg);
-  std::fprintf(table,
-               "per tag: centre (px), edge (px), decision margin; range by the pose method and "
-               "by the area method; offset x (right) / y (down) of the camera axis by the pose "
-               "method\n");
+  print_table_header(report.file(), opt, !*file_intrinsics);
   int tags_found = 0;
-
   json images = json::array();
   for (const std::string& path : *inputs) {
-    Stopwatch total;
-    auto decoded = read_image(path, ImageColor::Gray);
-    if (!decoded) return fail_bad_input(decoded.error().message);
-    const cv::Mat& image = decoded->image;
-    CameraIntrinsics k;
-    if (file_intrinsics) {
-      k = *file_intrinsics;
-      if (k.width != image.cols || k.height != image.rows)
-        return fail_bad_input(path + ": image is " + std::to_string(image.cols) + "x" +
-                              std::to_string(image.rows) + " but " + opt.intrinsics_path +
-                              " is for " + std::to_string(k.width) + "x" +
-                              std::to_string(k.height));
-    } else {
-      auto assumed = CameraIntrinsics::from_hfov(image.cols, image.rows, opt.hfov_deg);
-      if (!assumed) return fail_bad_input("--hfov-deg: " + assumed.error().message);
-      k = *assumed;
-    }
-    Stopwatch detect_clock;
-    auto found = detector->detect(image);
-    const double detect_ms = detect_clock.elapsed_ms();
-    if (!found) return fail_bad_input(path + ": " + found.error().message);
-
-    json detections = json::array();
-    std::string lines;
-    for (const TagDetection& d : *found) {
-      json dj = {{"id", d.id},
-                 {"hamming", d.hamming},
-                 {"corners", corners_json(d.corners_px)},
-                 {"center_px", {d.center_px.x, d.center_px.y}},
-                 {"area_px", d.area_px},
-                 {"margin", d.decision_margin}};
-      auto area = estimate_range_from_area(d.area_px, d.center_px, image.cols, image.rows,
-                                           k.hfov_deg(), opt.tag_size_m);
-      dj["area_method"] = area ? json{{"range_m", area->range_m},
-                                      {"offset_m", {area->offset_x_m, area->offset_y_m}}}
-                               : json{{"error", area.error().message}};
-      auto pose = estimate_tag_pose(d.corners_px, k, opt.tag_size_m);
-      dj["pose_method"] = pose ? json{{"range_m", pose->range_m},
-                                      {"offset_m", {pose->offset_x_m, pose->offset_y_m}},
-                                      {"tilt_deg", pose->tilt_deg},
-                                      {"tilt_ambiguous", pose->tilt_ambiguous}}
-                               : json{{"error", pose.error().message}};
-      char line[240];
-      if (pose && area)
-        std::snprintf(line, sizeof line,
-                      "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  range %6.2f m "
-                      "(area %6.2f m)  offset %+6.2f %+6.2f m\n",
-                      d.id, d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
-                      pose->range_m, area->range_m, pose->offset_x_m, pose->offset_y_m);
-      else
-        std::snprintf(
-            line, sizeof line,
-            "  id %3d  centre (%6.1f, %6.1f)  edge %5.1f px  margin %5.1f  no range: %s\n", d.id,
-            d.center_px.x, d.center_px.y, std::sqrt(d.area_px), d.decision_margin,
-            (pose ? area.error() : pose.error()).message.c_str());
-      lines += line;
-      detections.push_back(std::move(dj));
-    }
-    const double total_ms = total.elapsed_ms();
-    tags_found += int(found->size());
-    std::fprintf(table, "%s (%dx%d): %zu tag%s, detection %.1f ms\n%s",
-                 printable_text(path).c_str(), image.cols, image.rows, found->size(),
-                 found->size() == 1 ? "" : "s", detect_ms, lines.c_str());
-    images.push_back({{"path", path},
-                      {"width", image.cols},
-                      {"height", image.rows},
-                      {"detections", std::move(detections)},
-                      {"timings_ms", {{"detect", detect_ms}, {"total", total_ms}}}});
+    auto image = track_image(path, *detector, *file_intrinsics, opt, report.file(), tags_found);
+    if (!image) return fail_bad_input(image.error().message);
+    images.push_back(std::move(*image));
   }
-
   if (inputs->size() > 1)
-    std::fprintf(table, "%d tags in %zu images\n", tags_found, inputs->size());
+    std::fprintf(report.file(), "%d tags in %zu images\n", tags_found, inputs->size());
   if (opt.json_out.empty()) {
     report.print_to(stdout);
     return kExitOk;
   }
-  const CameraIntrinsics& any = file_intrinsics ? *file_intrinsics : CameraIntrinsics{};
-  json camera = file_intrinsics
-                    ? json{{"assumed", false},   {"source", opt.intrinsics_path},
-                           {"fx", any.fx},       {"fy", any.fy},
-                           {"cx", any.cx},       {"cy", any.cy},
-                           {"width", any.width}, {"height", any.height}}
-                    : json{{"assumed", true},
-                           {"model",
-                            "pinhole, principal point at the image centre, focal length "
-                            "from the horizontal field of view"},
-                           {"hfov_deg", opt.hfov_deg}};
   const json out = {{"family", opt.family},
                     {"tag_id", opt.tag_id},
                     {"tag_size_m", opt.tag_size_m},
                     {"quad_decimate", params.quad_decimate},
-                    {"camera", camera},
+                    {"camera", camera_json(*file_intrinsics, opt)},
                     {"images", std::move(images)}};
   if (Status s = write_json(opt.json_out, out, 2); !s) return fail_bad_input(s.error().message);
   if (opt.json_out != "-") report.print_to(stdout);
