@@ -157,110 +157,129 @@ void parse_uav(Obj& o, UavSpec& u) {
   o.positive("winch_speed_m_s", u.winch_speed_m_s);
 }
 
+void parse_terrain(Obj& t, TerrainSpec& ts) {
+  t.vec("size_m", ts.size_m);
+  if (!(ts.size_m.minCoeff() > 0) || ts.size_m.maxCoeff() > 40)
+    t.fail("size_m", "must be in (0, 40] metres");
+  t.positive("cell_m", ts.cell_m);
+  t.positive("texel_m", ts.texel_m);
+  if (ts.cell_m < 0.002) t.fail("cell_m", "must be at least 0.002");
+  if (ts.texel_m < 0.001) t.fail("texel_m", "must be at least 0.001");
+  if (ts.size_m.maxCoeff() / ts.texel_m > 8000) t.fail("texel_m", "too fine for size_m");
+  if (ts.size_m.maxCoeff() / ts.cell_m > 4000) t.fail("cell_m", "too fine for size_m");
+  t.non_negative("noise_amplitude_m", ts.noise_amplitude_m);
+  t.list("ditches", ts.ditches, [](Obj& e, DitchSpec& d) {
+    e.vec("from_m", d.from_m);
+    e.vec("to_m", d.to_m);
+    e.positive("width_m", d.width_m);
+    e.num("depth_m", d.depth_m);
+  });
+  t.list("mounds", ts.mounds, [](Obj& e, MoundSpec& m) {
+    e.vec("center_m", m.center_m);
+    e.positive("radius_m", m.radius_m);
+    e.num("height_m", m.height_m);
+  });
+  t.list("blocks", ts.blocks, [](Obj& e, BlockSpec& b) {
+    e.vec("center_m", b.center_m);
+    e.vec("size_m", b.size_m);
+    if (!(b.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
+    e.num("yaw_deg", b.yaw_deg);
+  });
+  t.list("pallets", ts.pallets, [](Obj& e, PalletSpec& p) {
+    e.vec("center_m", p.center_m);
+    e.vec("size_m", p.size_m);
+    if (!(p.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
+    e.positive("height_m", p.height_m);
+    e.num("yaw_deg", p.yaw_deg);
+  });
+  t.list("slopes", ts.slopes, [](Obj& e, SlopeSpec& sl) {
+    e.vec("center_m", sl.center_m);
+    e.vec("size_m", sl.size_m);
+    if (!(sl.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
+    e.num("uphill_bearing_deg", sl.uphill_bearing_deg);
+    e.num("angle_deg", sl.angle_deg);
+    if (std::abs(sl.angle_deg) >= 60) e.fail("angle_deg", "must be within +-60");
+  });
+}
+
+void parse_cable(Obj& e, CableSpec& c, double uav_yaw_deg) {
+  e.vec("center_m", c.center_m);
+  if (e.find("bearing_deg") && e.find("image_orientation_deg"))
+    e.fail("image_orientation_deg", "give bearing_deg or image_orientation_deg, not both");
+  e.num("bearing_deg", c.bearing_deg);
+  if (e.find("image_orientation_deg")) {
+    double orientation = 0;
+    e.num("image_orientation_deg", orientation);
+    c.bearing_deg = bearing_of_orientation_deg(orientation, uav_yaw_deg);
+  }
+  e.non_negative("height_m", c.height_m);
+  e.non_negative("sag_m", c.sag_m);
+  e.positive("length_m", c.length_m);
+  e.positive("diameter_m", c.diameter_m);
+  e.vec("albedo", c.albedo);
+}
+
+void parse_random_cables(Obj& r, std::optional<RandomCablesSpec>& out) {
+  RandomCablesSpec rc;
+  r.integer("count_min", rc.count_min, 0, 16);
+  r.integer("count_max", rc.count_max, 0, 16);
+  if (rc.count_max < rc.count_min) r.fail("count_max", "must be >= count_min");
+  r.vec("cross_center_m", rc.cross_center_m);
+  r.non_negative("cross_radius_m", rc.cross_radius_m);
+  r.non_negative("spread_radius_m", rc.spread_radius_m);
+  r.non_negative("height_min_m", rc.height_min_m);
+  r.non_negative("height_max_m", rc.height_max_m);
+  if (rc.height_max_m < rc.height_min_m) r.fail("height_max_m", "must be >= height_min_m");
+  r.non_negative("sag_min_m", rc.sag_min_m);
+  r.non_negative("sag_max_m", rc.sag_max_m);
+  if (rc.sag_max_m < rc.sag_min_m) r.fail("sag_max_m", "must be >= sag_min_m");
+  r.num("ground_probability", rc.ground_probability);
+  out = rc;
+}
+
+void parse_robot(Obj& r, SceneSpec& s) {
+  r.vec("size_m", s.robot.size_m);
+  if (!(s.robot.size_m.minCoeff() > 0)) r.fail("size_m", "must be positive");
+  r.string("tag_family", s.robot.tag_family);
+  r.integer("tag_id", s.robot.tag_id, 0, 100000);
+  r.positive("tag_size_m", s.robot.tag_size_m);
+  std::string state = state_name(s.robot_placement.state);
+  r.string("state", state);
+  if (state == "stowed")
+    s.robot_placement.state = RobotState::kStowed;
+  else if (state == "hanging")
+    s.robot_placement.state = RobotState::kHanging;
+  else if (state == "ground")
+    s.robot_placement.state = RobotState::kOnGround;
+  else
+    r.fail("state", "expected \"stowed\", \"hanging\" or \"ground\"");
+  r.vec("position_m", s.robot_placement.position_m);
+  r.num("heading_deg", s.robot_placement.heading_deg);
+}
+
+void parse_lighting(Obj& l, LightingSpec& light) {
+  l.num("sun_azimuth_deg", light.sun_azimuth_deg);
+  l.num("sun_elevation_deg", light.sun_elevation_deg);
+  if (light.sun_elevation_deg <= 0 || light.sun_elevation_deg > 90)
+    l.fail("sun_elevation_deg", "must be in (0, 90]");
+  l.non_negative("ambient", light.ambient);
+  l.non_negative("diffuse", light.diffuse);
+  l.positive("gain", light.gain);
+  l.boolean("shadows", light.shadows);
+  l.non_negative("noise_sigma_dn", light.noise_sigma_dn);
+}
+
 SceneSpec parse_root(const json& root) {
   SceneSpec s;
   Obj o(root, "");
   o.string("name", s.name);
   o.integer("seed", s.seed, 0, 0xFFFFFFFFll);
   o.child("uav", [&](Obj& u) { parse_uav(u, s.uav); });
-  o.child("terrain", [&](Obj& t) {
-    TerrainSpec& ts = s.terrain;
-    t.vec("size_m", ts.size_m);
-    if (!(ts.size_m.minCoeff() > 0) || ts.size_m.maxCoeff() > 40)
-      t.fail("size_m", "must be in (0, 40] metres");
-    t.positive("cell_m", ts.cell_m);
-    t.positive("texel_m", ts.texel_m);
-    if (ts.cell_m < 0.002) t.fail("cell_m", "must be at least 0.002");
-    if (ts.texel_m < 0.001) t.fail("texel_m", "must be at least 0.001");
-    if (ts.size_m.maxCoeff() / ts.texel_m > 8000) t.fail("texel_m", "too fine for size_m");
-    if (ts.size_m.maxCoeff() / ts.cell_m > 4000) t.fail("cell_m", "too fine for size_m");
-    t.non_negative("noise_amplitude_m", ts.noise_amplitude_m);
-    t.list("ditches", ts.ditches, [](Obj& e, DitchSpec& d) {
-      e.vec("from_m", d.from_m);
-      e.vec("to_m", d.to_m);
-      e.positive("width_m", d.width_m);
-      e.num("depth_m", d.depth_m);
-    });
-    t.list("mounds", ts.mounds, [](Obj& e, MoundSpec& m) {
-      e.vec("center_m", m.center_m);
-      e.positive("radius_m", m.radius_m);
-      e.num("height_m", m.height_m);
-    });
-    t.list("blocks", ts.blocks, [](Obj& e, BlockSpec& b) {
-      e.vec("center_m", b.center_m);
-      e.vec("size_m", b.size_m);
-      if (!(b.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
-      e.num("yaw_deg", b.yaw_deg);
-    });
-    t.list("pallets", ts.pallets, [](Obj& e, PalletSpec& p) {
-      e.vec("center_m", p.center_m);
-      e.vec("size_m", p.size_m);
-      if (!(p.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
-      e.positive("height_m", p.height_m);
-      e.num("yaw_deg", p.yaw_deg);
-    });
-    t.list("slopes", ts.slopes, [](Obj& e, SlopeSpec& sl) {
-      e.vec("center_m", sl.center_m);
-      e.vec("size_m", sl.size_m);
-      if (!(sl.size_m.minCoeff() > 0)) e.fail("size_m", "must be positive");
-      e.num("uphill_bearing_deg", sl.uphill_bearing_deg);
-      e.num("angle_deg", sl.angle_deg);
-      if (std::abs(sl.angle_deg) >= 60) e.fail("angle_deg", "must be within +-60");
-    });
-  });
+  o.child("terrain", [&](Obj& t) { parse_terrain(t, s.terrain); });
   const double yaw = s.uav.yaw_deg;
-  o.list("cables", s.cables, [yaw](Obj& e, CableSpec& c) {
-    e.vec("center_m", c.center_m);
-    if (e.find("bearing_deg") && e.find("image_orientation_deg"))
-      e.fail("image_orientation_deg", "give bearing_deg or image_orientation_deg, not both");
-    e.num("bearing_deg", c.bearing_deg);
-    if (e.find("image_orientation_deg")) {
-      double orientation = 0;
-      e.num("image_orientation_deg", orientation);
-      c.bearing_deg = bearing_of_orientation_deg(orientation, yaw);
-    }
-    e.non_negative("height_m", c.height_m);
-    e.non_negative("sag_m", c.sag_m);
-    e.positive("length_m", c.length_m);
-    e.positive("diameter_m", c.diameter_m);
-    e.vec("albedo", c.albedo);
-  });
-  o.child("random_cables", [&](Obj& r) {
-    RandomCablesSpec rc;
-    r.integer("count_min", rc.count_min, 0, 16);
-    r.integer("count_max", rc.count_max, 0, 16);
-    if (rc.count_max < rc.count_min) r.fail("count_max", "must be >= count_min");
-    r.vec("cross_center_m", rc.cross_center_m);
-    r.non_negative("cross_radius_m", rc.cross_radius_m);
-    r.non_negative("spread_radius_m", rc.spread_radius_m);
-    r.non_negative("height_min_m", rc.height_min_m);
-    r.non_negative("height_max_m", rc.height_max_m);
-    if (rc.height_max_m < rc.height_min_m) r.fail("height_max_m", "must be >= height_min_m");
-    r.non_negative("sag_min_m", rc.sag_min_m);
-    r.non_negative("sag_max_m", rc.sag_max_m);
-    if (rc.sag_max_m < rc.sag_min_m) r.fail("sag_max_m", "must be >= sag_min_m");
-    r.num("ground_probability", rc.ground_probability);
-    s.random_cables = rc;
-  });
-  o.child("robot", [&](Obj& r) {
-    r.vec("size_m", s.robot.size_m);
-    if (!(s.robot.size_m.minCoeff() > 0)) r.fail("size_m", "must be positive");
-    r.string("tag_family", s.robot.tag_family);
-    r.integer("tag_id", s.robot.tag_id, 0, 100000);
-    r.positive("tag_size_m", s.robot.tag_size_m);
-    std::string state = state_name(s.robot_placement.state);
-    r.string("state", state);
-    if (state == "stowed")
-      s.robot_placement.state = RobotState::kStowed;
-    else if (state == "hanging")
-      s.robot_placement.state = RobotState::kHanging;
-    else if (state == "ground")
-      s.robot_placement.state = RobotState::kOnGround;
-    else
-      r.fail("state", "expected \"stowed\", \"hanging\" or \"ground\"");
-    r.vec("position_m", s.robot_placement.position_m);
-    r.num("heading_deg", s.robot_placement.heading_deg);
-  });
+  o.list("cables", s.cables, [yaw](Obj& e, CableSpec& c) { parse_cable(e, c, yaw); });
+  o.child("random_cables", [&](Obj& r) { parse_random_cables(r, s.random_cables); });
+  o.child("robot", [&](Obj& r) { parse_robot(r, s); });
   o.child("stereo", [&](Obj& c) {
     c.integer("width_px", s.stereo.width_px, 16, 8192);
     c.integer("height_px", s.stereo.height_px, 16, 8192);
@@ -276,17 +295,7 @@ SceneSpec parse_root(const json& root) {
     c.non_negative("exposure_ms", s.nadir.exposure_ms);
     c.integer("blur_samples", s.nadir.blur_samples, 1, 32);
   });
-  o.child("lighting", [&](Obj& l) {
-    l.num("sun_azimuth_deg", s.lighting.sun_azimuth_deg);
-    l.num("sun_elevation_deg", s.lighting.sun_elevation_deg);
-    if (s.lighting.sun_elevation_deg <= 0 || s.lighting.sun_elevation_deg > 90)
-      l.fail("sun_elevation_deg", "must be in (0, 90]");
-    l.non_negative("ambient", s.lighting.ambient);
-    l.non_negative("diffuse", s.lighting.diffuse);
-    l.positive("gain", s.lighting.gain);
-    l.boolean("shadows", s.lighting.shadows);
-    l.non_negative("noise_sigma_dn", s.lighting.noise_sigma_dn);
-  });
+  o.child("lighting", [&](Obj& l) { parse_lighting(l, s.lighting); });
   o.done();
   return s;
 }
