@@ -50,23 +50,91 @@ json pinhole_json(const sim::Pinhole& c) {
           {"cy_px", c.cy_px}};
 }
 
-int run(const SimCaptureOptions& opt) {
+Status prepare_out_dir(const std::string& out_dir) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    return Error{out_dir + ": cannot create output directory" +
+                 (ec ? ": " + ec.message() : std::string())};
+  if (Status st = write_file_atomically(out_dir + "/.nadir-write-test", ""); !st)
+    return Error{out_dir + ": output directory is not writable: " + st.error().message};
+  fs::remove(out_dir + "/.nadir-write-test", ec);
+  return Ok{};
+}
+
+// A disparity range covering the scene's depths, from the ground to the
+// highest cable or the hanging robot.
+StereoParams stereo_params_for_scene(const sim::World& world, const StereoCalibration& calib,
+                                     const sim::StereoFrame& stereo) {
+  double top_m = world.terrain->max_height_m();
+  for (const sim::Cable& c : world.cables)
+    for (const Eigen::Vector3d& p : c.axis()) top_m = std::max(top_m, p.z());
+  if (world.robot.state() != sim::RobotState::kStowed)
+    top_m = std::max(top_m, world.robot.tag_center_world().z());
+  const double altitude = stereo.uav_pose.position_m.z();
+  const double near_m = std::max(0.2, 0.9 * (altitude - top_m));
+  const double far_m = 1.1 * (altitude - world.terrain->min_height_m());
+  return stereo_params_for_depth_range(calib, near_m, far_m);
+}
+
+// truth.json: the scene, the poses, the cables as the left camera sees them.
+json truth_json(const sim::World& world, const sim::StereoFrame& stereo,
+                const sim::NadirFrame& nadir, const StereoParams& params, int& inside) {
+  json truth;
+  truth["scene"] = sim::scene_to_json(world.spec);
+  const sim::UavPose& u = stereo.uav_pose;
+  truth["uav_pose"] = {{"position_m", {u.position_m.x(), u.position_m.y(), u.position_m.z()}},
+                       {"yaw_deg", u.yaw_deg},
+                       {"pitch_deg", u.pitch_deg},
+                       {"roll_deg", u.roll_deg}};
+  truth["cameras"] = {
+      {"left", pose_json(stereo.left_pose)},
+      {"right", pose_json(stereo.right_pose)},
+      {"nadir", pose_json(nadir.pose)},
+      {"stereo_intrinsics", pinhole_json(stereo.camera)},
+      {"nadir_intrinsics", pinhole_json(nadir.camera)},
+      {"frames",
+       "world X east, Y north, Z up; camera x right, y down, z forward; world_from_camera "
+       "columns are the camera axes in world; orientation_deg from +column towards +row in "
+       "[0,180)"}};
+  const sim::RayHit centre =
+      sim::cast_ray(world, stereo.left_pose.position_m,
+                    (stereo.left_pose.world_from_camera *
+                     stereo.camera.ray(stereo.camera.cx_px, stereo.camera.cy_px))
+                        .normalized());
+  truth["ground_distance_m"] = centre.t;  // along the left optical axis (level: = depth)
+  truth["stereo_params"] = {{"min_disparity_px", params.min_disparity_px},
+                            {"num_disparities", params.num_disparities}};
+  truth["cables"] = json::array();
+  for (const sim::CableTruth& c : sim::cable_truth(world, stereo.camera, stereo.left_pose)) {
+    inside += c.inside;
+    truth["cables"].push_back({{"index", c.index},
+                               {"orientation_deg", c.orientation_deg},
+                               {"distance_m", c.distance_m},
+                               {"elevated", c.elevated},
+                               {"inside", c.inside},
+                               {"visible_length_px", c.visible_length_px},
+                               {"nearest_px", {c.nearest_px.x(), c.nearest_px.y()}},
+                               {"bearing_deg", c.bearing_deg}});
+  }
+  if (world.robot.state() != sim::RobotState::kStowed) {
+    const Eigen::Vector3d t = world.robot.tag_center_world();
+    truth["robot"] = {{"tag_center_m", {t.x(), t.y(), t.z()}},
+                      {"heading_deg", world.robot.pose().heading_deg},
+                      {"tilt_deg", world.robot.pose().tilt_deg}};
+  }
+  return truth;
+}
+
+int run(const SimCaptureOptions& opt) {
   Expected<sim::SceneSpec> spec = sim::load_scene(opt.scene);
   if (!spec) return fail_bad_input(spec.error().message);
   if (opt.seed) spec->seed = *opt.seed;
   if (opt.yaw_deg) spec->uav.yaw_deg = *opt.yaw_deg;
-  std::error_code ec;
-  fs::create_directories(opt.out_dir, ec);
-  if (ec || !fs::is_directory(opt.out_dir))
-    return fail_bad_input(opt.out_dir + ": cannot create output directory" +
-                          (ec ? ": " + ec.message() : std::string()));
   // Fail before the seconds of rendering, not after, when nothing can be
   // written there.
-  if (Status st = write_file_atomically(opt.out_dir + "/.nadir-write-test", ""); !st)
-    return fail_bad_input(opt.out_dir +
-                          ": output directory is not writable: " + st.error().message);
-  fs::remove(opt.out_dir + "/.nadir-write-test", ec);
+  if (Status st = prepare_out_dir(opt.out_dir); !st) return fail_bad_input(st.error().message);
 
   Expected<sim::World> world = sim::World::build(*spec);
   if (!world) return fail_bad_input(world.error().message);
@@ -84,15 +152,7 @@ int run(const SimCaptureOptions& opt) {
   const sim::SceneSpec& s = world->spec;
   const StereoCalibration calib = make_ideal_stereo_rig(s.stereo.width_px, s.stereo.height_px,
                                                         s.stereo.hfov_deg, s.stereo.baseline_m);
-  double top_m = world->terrain->max_height_m();
-  for (const sim::Cable& c : world->cables)
-    for (const Eigen::Vector3d& p : c.axis()) top_m = std::max(top_m, p.z());
-  if (world->robot.state() != sim::RobotState::kStowed)
-    top_m = std::max(top_m, world->robot.tag_center_world().z());
-  const double altitude = stereo.uav_pose.position_m.z();
-  const double near_m = std::max(0.2, 0.9 * (altitude - top_m));
-  const double far_m = 1.1 * (altitude - world->terrain->min_height_m());
-  const StereoParams params = stereo_params_for_depth_range(calib, near_m, far_m);
+  const StereoParams params = stereo_params_for_scene(*world, calib, stereo);
   const StereoPipeline pipeline(calib, params);
   if (!pipeline.status()) return fail_internal(pipeline.status().error().message);
   StereoTimings timings;
@@ -109,50 +169,8 @@ int run(const SimCaptureOptions& opt) {
   for (const char* name : {"cloud.ppm", "cloud.ply"})
     if (Status st = save_cloud(dir + name, *cloud); !st) return fail_bad_input(st.error().message);
 
-  json truth;
-  truth["scene"] = sim::scene_to_json(s);
-  const sim::UavPose& u = stereo.uav_pose;
-  truth["uav_pose"] = {{"position_m", {u.position_m.x(), u.position_m.y(), u.position_m.z()}},
-                       {"yaw_deg", u.yaw_deg},
-                       {"pitch_deg", u.pitch_deg},
-                       {"roll_deg", u.roll_deg}};
-  truth["cameras"] = {
-      {"left", pose_json(stereo.left_pose)},
-      {"right", pose_json(stereo.right_pose)},
-      {"nadir", pose_json(nadir.pose)},
-      {"stereo_intrinsics", pinhole_json(stereo.camera)},
-      {"nadir_intrinsics", pinhole_json(nadir.camera)},
-      {"frames",
-       "world X east, Y north, Z up; camera x right, y down, z forward; world_from_camera "
-       "columns are the camera axes in world; orientation_deg from +column towards +row in "
-       "[0,180)"}};
-  const sim::RayHit centre =
-      sim::cast_ray(*world, stereo.left_pose.position_m,
-                    (stereo.left_pose.world_from_camera *
-                     stereo.camera.ray(stereo.camera.cx_px, stereo.camera.cy_px))
-                        .normalized());
-  truth["ground_distance_m"] = centre.t;  // along the left optical axis (level: = depth)
-  truth["stereo_params"] = {{"min_disparity_px", params.min_disparity_px},
-                            {"num_disparities", params.num_disparities}};
-  truth["cables"] = json::array();
   int inside = 0;
-  for (const sim::CableTruth& c : sim::cable_truth(*world, stereo.camera, stereo.left_pose)) {
-    inside += c.inside;
-    truth["cables"].push_back({{"index", c.index},
-                               {"orientation_deg", c.orientation_deg},
-                               {"distance_m", c.distance_m},
-                               {"elevated", c.elevated},
-                               {"inside", c.inside},
-                               {"visible_length_px", c.visible_length_px},
-                               {"nearest_px", {c.nearest_px.x(), c.nearest_px.y()}},
-                               {"bearing_deg", c.bearing_deg}});
-  }
-  if (world->robot.state() != sim::RobotState::kStowed) {
-    const Eigen::Vector3d t = world->robot.tag_center_world();
-    truth["robot"] = {{"tag_center_m", {t.x(), t.y(), t.z()}},
-                      {"heading_deg", world->robot.pose().heading_deg},
-                      {"tilt_deg", world->robot.pose().tilt_deg}};
-  }
+  const json truth = truth_json(*world, stereo, nadir, params, inside);
   if (Status st = write_json(dir + "truth.json", truth, 2); !st)
     return fail_bad_input(st.error().message);
 
@@ -160,8 +178,8 @@ int run(const SimCaptureOptions& opt) {
       "sim-capture: scene %s seed %u yaw %.1f deg, %zu cables (%d in view); render stereo "
       "%.0f ms, nadir %.0f ms; stereo %zu points (%.1f %%, disparities %d+%d) in %.0f ms "
       "-> %s\n",
-      s.name.c_str(), s.seed, u.yaw_deg, world->cables.size(), inside, stereo_ms, nadir_ms,
-      cloud->points.size(), 100.0 * cloud->density(), params.min_disparity_px,
+      s.name.c_str(), s.seed, stereo.uav_pose.yaw_deg, world->cables.size(), inside, stereo_ms,
+      nadir_ms, cloud->points.size(), 100.0 * cloud->density(), params.min_disparity_px,
       params.num_disparities, timings.total_ms, printable_text(opt.out_dir).c_str());
   return kExitOk;
 }
@@ -174,7 +192,7 @@ const RegisterCommand kRegisterSimCapture{
       sub.add_option("--scene", opt->scene,
                      "scene name (assets/scenes/NAME.json) or JSON file (default mission_default)");
       sub.add_option_function<std::uint32_t>(
-          "--seed", [opt](std::uint32_t v) { opt->seed = v; }, "seed (overrides the scene's)")
+             "--seed", [opt](std::uint32_t v) { opt->seed = v; }, "seed (overrides the scene's)")
           ->check(unsigned_up_to(UINT32_MAX));
       sub.add_option_function<double>(
              "--yaw-deg", [opt](double v) { opt->yaw_deg = v; }, "UAV yaw, degrees from north")
