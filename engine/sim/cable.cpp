@@ -169,13 +169,14 @@ bool Cable::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
   }
   if (best_seg < 0) return false;
   *t_hit = best;
-  if (normal) {
-    const Eigen::Vector3d p = o + best * d;
-    const Eigen::Vector3d a = axis_[size_t(best_seg)], ab = axis_[size_t(best_seg) + 1] - a;
-    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    *normal = (p - (a + t * ab)).normalized();
-  }
+  if (normal) *normal = normal_at(best_seg, o + best * d);
   return true;
+}
+
+Eigen::Vector3d Cable::normal_at(int segment, const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d a = axis_[size_t(segment)], ab = axis_[size_t(segment) + 1] - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).normalized();
 }
 
 }  // namespace nadir::sim

@@ -29,6 +29,10 @@ class Cable {
   bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
                  double* t_hit, Eigen::Vector3d* normal) const;
 
+  // Outward surface normal at a point p on segment k's capsule (the
+  // normal intersect() reports for a hit there).
+  Eigen::Vector3d normal_at(int segment, const Eigen::Vector3d& p) const;
+
   const CableSpec& spec() const { return spec_; }
   const std::vector<Eigen::Vector3d>& axis() const { return axis_; }
   double radius_m() const { return radius_; }

@@ -7,16 +7,6 @@
 
 namespace nadir::sim {
 
-std::uint32_t hash3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-  std::uint64_t z = (std::uint64_t(a) * 0x9E3779B97F4A7C15ull) ^
-                    (std::uint64_t(b) * 0xC2B2AE3D27D4EB4Full) ^
-                    (std::uint64_t(c) * 0x165667B19E3779F9ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return std::uint32_t(z ^ (z >> 32));
-}
-
 float value_noise(double x, double y, std::uint32_t seed) {
   const double fx = std::floor(x), fy = std::floor(y);
   const auto ix = std::uint32_t(std::int64_t(fx)), iy = std::uint32_t(std::int64_t(fy));

@@ -8,8 +8,21 @@
 
 namespace nadir::sim {
 
-// A well-mixed 32-bit hash of (a, b, c) (splitmix-style).
-std::uint32_t hash3(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+// A well-mixed 32-bit hash of (a, b, c) (splitmix-style). Inline: the
+// renderer draws two per pixel channel.
+inline std::uint32_t hash3_mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return std::uint32_t(z ^ (z >> 32));
+}
+inline std::uint64_t hash3_key(std::uint32_t a) { return std::uint64_t(a) * 0x9E3779B97F4A7C15ull; }
+inline std::uint64_t hash3_key(std::uint32_t b, std::uint32_t c) {
+  return (std::uint64_t(b) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(c) * 0x165667B19E3779F9ull);
+}
+inline std::uint32_t hash3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  return hash3_mix(hash3_key(a) ^ hash3_key(b, c));
+}
 
 // Uniform in [0, 1) from a hash.
 inline float hash_unit(std::uint32_t a, std::uint32_t b, std::uint32_t c) {

@@ -1,6 +1,8 @@
-// Ray-cast rendering of the simulated world: the stereo pair and the nadir
-// tracking camera as 8-bit BGR images (Lambert shading, shadows, sensor noise,
-// motion blur under vibration).
+// Rendering of the simulated world: the stereo pair and the nadir tracking
+// camera as 8-bit BGR images (Lambert shading, shadows, sensor noise, motion
+// blur under vibration). Two renderers give the same images: the projected-
+// cell renderer (raster_view.h, the default) and the reference ray caster
+// (ray_cast.h, also home of cast_ray for single rays).
 #pragma once
 
 #include <cstdint>
@@ -8,29 +10,21 @@
 
 #include "engine/sim/frames.h"
 #include "engine/sim/pinhole.h"
+#include "engine/sim/ray_cast.h"
 #include "engine/sim/world.h"
 
 namespace nadir::sim {
 
-enum class HitKind { kNone, kTerrain, kCable, kRobot };
-
-struct RayHit {
-  HitKind kind = HitKind::kNone;
-  int index = -1;  // cable index for kCable
-  double t = 0;    // distance along the (unit) ray
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3f albedo = Eigen::Vector3f::Zero();
+enum class RenderPath {
+  kRaster,   // projected cells and bounding boxes (fast)
+  kRayCast,  // one ray per pixel through everything (the reference)
 };
 
-// Nearest hit among terrain, cables and robot along origin + t * dir (dir unit).
-RayHit cast_ray(const World& world, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                double t_max = 1e4);
-
 struct RenderOptions {
-  int threads = 1;          // rows split across std::threads; output identical for any count
+  int threads = 1;          // row bands split across std::threads; output identical for any count
   std::uint32_t frame = 0;  // varies the sensor noise between frames
   bool noise = true;
+  RenderPath path = RenderPath::kRaster;
 };
 
 Pinhole stereo_pinhole(const SceneSpec& spec);  // = make_ideal_stereo_rig's intrinsics

@@ -144,6 +144,18 @@ std::vector<Eigen::Vector3d> Robot::tag_corners_world() const {
           c + h * col_axis - h * row_axis, c - h * col_axis - h * row_axis};
 }
 
+std::array<Eigen::Vector3d, 8> Robot::box_corners_world() const {
+  const Eigen::Matrix3d& wr = pose_.world_from_robot;
+  const Eigen::Vector3d half = 0.5 * spec_.size_m;
+  const Eigen::Vector3d center = pose_.base_center_m + wr.col(2) * half.z();
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int k = 0; k < 8; ++k)
+    corners[size_t(k)] = center + wr.col(0) * (k & 1 ? half.x() : -half.x()) +
+                         wr.col(1) * (k & 2 ? half.y() : -half.y()) +
+                         wr.col(2) * (k & 4 ? half.z() : -half.z());
+  return corners;
+}
+
 bool Robot::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max,
                       double* t_hit, Eigen::Vector3d* normal, Eigen::Vector3f* albedo) const {
   if (state_ == RobotState::kStowed) return false;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,9 @@ class Robot {
   // top-right, top-left in tag image coordinates).
   Eigen::Vector3d tag_center_world() const;
   std::vector<Eigen::Vector3d> tag_corners_world() const;
+
+  // The 8 corners of its box (world), for bounding it; meaningless stowed.
+  std::array<Eigen::Vector3d, 8> box_corners_world() const;
 
   // Ray / box: nearest hit with its world normal and albedo.
   bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,

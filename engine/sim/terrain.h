@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -57,7 +58,8 @@ class Terrain {
   Terrain() = default;
   static Terrain generate(const TerrainSpec& spec, std::uint32_t seed);
 
-  // Bilinear height of the surface at a world point.
+  // Bilinear height of the surface at a world point. (These three are
+  // inline: the renderer calls them for every pixel.)
   double height_m(double x_m, double y_m) const;
   // Unit surface normal (world, pointing up) from central differences.
   Eigen::Vector3d normal(double x_m, double y_m) const;
@@ -69,11 +71,28 @@ class Terrain {
   bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double t_max,
                  double* t_hit) const;
 
+  // Read-only view of the height samples and the coarse min/max mip, for
+  // renderers that project the cells instead of marching rays.
+  struct Grid {
+    int nx = 0, ny = 0;         // height samples (nx - 1 by ny - 1 cells)
+    double x0_m = 0, y0_m = 0;  // world position of sample (0, 0)
+    double cell_m = 0;          // sample spacing
+    const float* h = nullptr;   // ny * nx, row = y index; null: no grid
+    int tile_cells = 0;         // cells per mip tile side
+    int tiles_x = 0, tiles_y = 0;
+    const float* tile_max = nullptr;  // per tile, over its samples
+    const float* tile_min = nullptr;
+  };
+  Grid grid() const;
+  static constexpr int kTile = 8;  // cells per coarse mip tile side
+
   double min_height_m() const { return min_h_; }
   double max_height_m() const { return max_h_; }
   const TerrainSpec& spec() const { return spec_; }
 
  private:
+  friend struct TerrainBuilder;  // generate()'s phases (terrain_generate.cpp)
+  Eigen::Vector3f albedo_beyond(double x_m, double y_m) const;  // outside the texture
   bool intersect_grid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, double t1,
                       double* t_hit) const;
   bool intersect_tile(int tj, int ti, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0,
@@ -90,5 +109,41 @@ class Terrain {
   double tex_x0_ = 0, tex_y0_ = 0;
   std::uint32_t seed_ = 0;
 };
+
+inline double Terrain::height_m(double x_m, double y_m) const {
+  if (h_.empty()) return 0;
+  const double cell = spec_.cell_m;
+  const double fx = (x_m - x0_) / cell, fy = (y_m - y0_) / cell;
+  if (fx < 0 || fy < 0 || fx > nx_ - 1 || fy > ny_ - 1) return 0;
+  const int j = std::min(int(fx), nx_ - 2), i = std::min(int(fy), ny_ - 2);
+  const double u = fx - j, v = fy - i;
+  const float* r0 = &h_[size_t(i) * nx_ + j];
+  const float* r1 = r0 + nx_;
+  return (1 - v) * ((1 - u) * r0[0] + u * r0[1]) + v * ((1 - u) * r1[0] + u * r1[1]);
+}
+
+inline Eigen::Vector3d Terrain::normal(double x_m, double y_m) const {
+  const double e = spec_.cell_m;
+  const double gx = (height_m(x_m + e, y_m) - height_m(x_m - e, y_m)) / (2 * e);
+  const double gy = (height_m(x_m, y_m + e) - height_m(x_m, y_m - e)) / (2 * e);
+  return Eigen::Vector3d(-gx, -gy, 1).normalized();
+}
+
+inline Eigen::Vector3f Terrain::albedo(double x_m, double y_m) const {
+  const double tx = spec_.texel_m;
+  const double fx = (x_m - tex_x0_) / tx, fy = (y_m - tex_y0_) / tx;
+  if (albedo_.empty() || fx < 0 || fy < 0 || fx > albedo_.cols - 1 || fy > albedo_.rows - 1)
+    return albedo_beyond(x_m, y_m);
+  const int j = std::min(int(fx), albedo_.cols - 2), i = std::min(int(fy), albedo_.rows - 2);
+  const float u = float(fx - j), v = float(fy - i);
+  const cv::Vec3b* r0 = albedo_.ptr<cv::Vec3b>(i) + j;
+  const cv::Vec3b* r1 = albedo_.ptr<cv::Vec3b>(i + 1) + j;
+  Eigen::Vector3f c;
+  for (int k = 0; k < 3; ++k)
+    c[k] =
+        ((1 - v) * ((1 - u) * r0[0][k] + u * r0[1][k]) + v * ((1 - u) * r1[0][k] + u * r1[1][k])) *
+        (1.0f / 255.0f);
+  return c;
+}
 
 }  // namespace nadir::sim

@@ -1,0 +1,250 @@
+// Projected-cell terrain visibility (see terrain_raster.h). Per band: the
+// cells the band's rays can reach (the band's slice of the view frustum
+// through the terrain's height range, narrowed once by the heights found
+// there), their corners projected row by row, and per pixel in each cell's
+// box the exact ray / patch root of Terrain::intersect_tile.
+#include "engine/sim/terrain_raster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/sim/patch_root.h"
+
+namespace nadir::sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMarginPx = 1e-3;  // projected boxes grow by this (rounding)
+
+struct CellRange {  // cells [j0, j1] x [i0, i1], inclusive
+  int j0 = 0, j1 = -1, i0 = 0, i1 = -1;
+  bool empty() const { return j1 < j0 || i1 < i0; }
+};
+
+// The cells holding every point where a ray through the band's pixels
+// (columns -1..cols, rows row_lo..row_hi) is between heights z_lo and z_hi.
+// False when a corner ray does not reach the slab going down.
+bool slab_cells(const Terrain::Grid& g, const Pinhole& cam, const CameraPose& pose, double row_lo,
+                double row_hi, double z_lo, double z_hi, CellRange* range) {
+  const Eigen::Vector3d& o = pose.position_m;
+  if (!(o.z() > z_hi)) return false;
+  double x_lo = kInf, x_hi = -kInf, y_lo = kInf, y_hi = -kInf;
+  for (const double col : {-1.0, double(cam.width_px)}) {
+    for (const double row : {row_lo, row_hi}) {
+      const Eigen::Vector3d d = pose.world_from_camera * cam.ray(col, row);
+      if (!(d.z() < -1e-9 * d.norm())) return false;
+      for (const double z : {z_lo, z_hi}) {
+        const double t = (z - o.z()) / d.z();
+        x_lo = std::min(x_lo, o.x() + t * d.x());
+        x_hi = std::max(x_hi, o.x() + t * d.x());
+        y_lo = std::min(y_lo, o.y() + t * d.y());
+        y_hi = std::max(y_hi, o.y() + t * d.y());
+      }
+    }
+  }
+  // One cell of slack on each side covers rounding at cell borders.
+  auto index = [](double v, double v0, double cell, int n_cells) {
+    return int(std::clamp(std::floor((v - v0) / cell), -2.0, double(n_cells + 1)));
+  };
+  range->j0 = std::max(0, index(x_lo, g.x0_m, g.cell_m, g.nx - 1) - 1);
+  range->j1 = std::min(g.nx - 2, index(x_hi, g.x0_m, g.cell_m, g.nx - 1) + 1);
+  range->i0 = std::max(0, index(y_lo, g.y0_m, g.cell_m, g.ny - 1) - 1);
+  range->i1 = std::min(g.ny - 2, index(y_hi, g.y0_m, g.cell_m, g.ny - 1) + 1);
+  return true;
+}
+
+// Height bounds of the surface over a range of cells, from the mip tiles.
+void height_bounds(const Terrain::Grid& g, const CellRange& r, double* z_lo, double* z_hi) {
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (int ti = r.i0 / g.tile_cells; ti <= r.i1 / g.tile_cells; ++ti)
+    for (int tj = r.j0 / g.tile_cells; tj <= r.j1 / g.tile_cells; ++tj) {
+      lo = std::min(lo, g.tile_min[size_t(ti) * g.tiles_x + tj]);
+      hi = std::max(hi, g.tile_max[size_t(ti) * g.tiles_x + tj]);
+    }
+  *z_lo = lo;
+  *z_hi = hi;
+}
+
+// Projects the samples of grid row i, columns j0..j0 + n - 1; false if one
+// is not in front of the camera.
+bool project_row(const Terrain::Grid& g, const Pinhole& cam, const Eigen::Matrix3d& cam_from_world,
+                 const Eigen::Vector3d& o, int i, int j0, int n, double* u, double* v) {
+  const double y = g.y0_m + i * g.cell_m - o.y();
+  const float* h = g.h + size_t(i) * g.nx + j0;
+  const Eigen::Matrix3d& m = cam_from_world;
+  for (int k = 0; k < n; ++k) {
+    const double x = g.x0_m + (j0 + k) * g.cell_m - o.x(), z = double(h[k]) - o.z();
+    const double pz = m(2, 0) * x + m(2, 1) * y + m(2, 2) * z;
+    if (!(pz > 1e-6)) return false;
+    const double inv = cam.f_px / pz;
+    u[k] = cam.cx_px + (m(0, 0) * x + m(0, 1) * y + m(0, 2) * z) * inv;
+    v[k] = cam.cy_px + (m(1, 0) * x + m(1, 1) * y + m(1, 2) * z) * inv;
+  }
+  return true;
+}
+
+// The ray's first contact with cell (j, i)'s patch, if before t[p]: the
+// algebra of Terrain::intersect_tile with the cell's interval [ta, tb] from
+// a slab test instead of the grid walk.
+struct CellTest {
+  const Terrain::Grid& g;
+  const RayBand& rays;
+  const TerrainRasterScratch& s;
+  double inv_cell;
+
+  void operator()(int j, int i, int p, double* t) const {
+    const float* r0 = g.h + size_t(i) * g.nx + j;
+    const float* r1 = r0 + g.nx;
+    const double xa = g.x0_m + j * g.cell_m, ya = g.y0_m + i * g.cell_m;
+    const double ox = rays.origin.x(), oy = rays.origin.y(), oz = rays.origin.z();
+    const double dx = rays.dx[size_t(p)], dy = rays.dy[size_t(p)], dz = rays.dz[size_t(p)];
+    double ta = s.t_lo[size_t(p)], tb = std::min(s.t_hi[size_t(p)], t[p]);
+    if (const double ix = s.inv_dx[size_t(p)]; ix != 0) {
+      double t0 = (xa - ox) * ix, t1 = (xa + g.cell_m - ox) * ix;
+      if (t0 > t1) std::swap(t0, t1);
+      ta = std::max(ta, t0);
+      tb = std::min(tb, t1);
+    } else if (ox < xa || ox > xa + g.cell_m) {
+      return;
+    }
+    if (const double iy = s.inv_dy[size_t(p)]; iy != 0) {
+      double t0 = (ya - oy) * iy, t1 = (ya + g.cell_m - oy) * iy;
+      if (t0 > t1) std::swap(t0, t1);
+      ta = std::max(ta, t0);
+      tb = std::min(tb, t1);
+    } else if (oy < ya || oy > ya + g.cell_m) {
+      return;
+    }
+    if (!(tb > ta)) return;
+    const double o[3] = {ox, oy, oz}, d[3] = {dx, dy, dz};
+    double hit;
+    if (patch_hit(r0, r1, xa, ya, inv_cell, o, d, ta, tb, &hit)) t[p] = std::min(t[p], hit);
+  }
+};
+
+// The pixels of the band inside the box of a cell's projected corners.
+void test_cell(const CellTest& test, const double* u, const double* v, int j, int i, double* t) {
+  const RayBand& rays = test.rays;
+  const double u_lo = std::min({u[0], u[1], u[2], u[3]}), u_hi = std::max({u[0], u[1], u[2], u[3]});
+  const double v_lo = std::min({v[0], v[1], v[2], v[3]}), v_hi = std::max({v[0], v[1], v[2], v[3]});
+  const double last_row = rays.row0 + rays.rows - 1;
+  if (v_hi + kMarginPx < rays.row0 || v_lo - kMarginPx > last_row) return;
+  if (u_hi + kMarginPx < 0 || u_lo - kMarginPx > rays.cols - 1) return;
+  const int c0 = std::max(0, int(std::ceil(u_lo - kMarginPx)));
+  const int c1 = std::min(rays.cols - 1, int(std::floor(u_hi + kMarginPx)));
+  const int q0 = std::max(rays.row0, int(std::ceil(v_lo - kMarginPx)));
+  const int q1 = std::min(int(last_row), int(std::floor(v_hi + kMarginPx)));
+  for (int row = q0; row <= q1; ++row) {
+    const int base = (row - rays.row0) * rays.cols;
+    for (int col = c0; col <= c1; ++col) test(j, i, base + col, t);
+  }
+}
+
+// Fills t from the projected cells; false when the band cannot be done this
+// way (the caller then marches the rays).
+bool raster_grid(const Terrain& terrain, const Pinhole& cam, const CameraPose& pose,
+                 const RayBand& rays, TerrainRasterScratch& s, double* t) {
+  const Terrain::Grid g = terrain.grid();
+  const double row_lo = rays.row0 - 1.0, row_hi = rays.row0 + rays.rows;
+  CellRange range;
+  double z_lo = terrain.min_height_m(), z_hi = terrain.max_height_m();
+  if (!slab_cells(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &range)) return false;
+  if (range.empty()) return true;
+  height_bounds(g, range, &z_lo, &z_hi);
+  CellRange narrow;
+  if (!slab_cells(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &narrow)) return false;
+  range = {std::max(range.j0, narrow.j0), std::min(range.j1, narrow.j1),
+           std::max(range.i0, narrow.i0), std::min(range.i1, narrow.i1)};
+  if (range.empty()) return true;
+
+  const int n = range.j1 - range.j0 + 2;  // samples per row
+  for (auto* b : {&s.u_prev, &s.v_prev, &s.u_cur, &s.v_cur}) b->resize(size_t(n));
+  const Eigen::Matrix3d cam_from_world = pose.world_from_camera.transpose();
+  const Eigen::Vector3d& o = pose.position_m;
+  if (!project_row(g, cam, cam_from_world, o, range.i0, range.j0, n, s.u_prev.data(),
+                   s.v_prev.data()))
+    return false;
+  const CellTest test{g, rays, s, 1.0 / g.cell_m};
+  for (int i = range.i0; i <= range.i1; ++i) {
+    if (!project_row(g, cam, cam_from_world, o, i + 1, range.j0, n, s.u_cur.data(), s.v_cur.data()))
+      return false;
+    for (int k = 0; k + 1 < n; ++k) {
+      const double u[4] = {s.u_prev[size_t(k)], s.u_prev[size_t(k) + 1], s.u_cur[size_t(k)],
+                           s.u_cur[size_t(k) + 1]};
+      const double v[4] = {s.v_prev[size_t(k)], s.v_prev[size_t(k) + 1], s.v_cur[size_t(k)],
+                           s.v_cur[size_t(k) + 1]};
+      test_cell(test, u, v, range.j0 + k, i, t);
+    }
+    std::swap(s.u_prev, s.u_cur);
+    std::swap(s.v_prev, s.v_cur);
+  }
+  return true;
+}
+
+}  // namespace
+
+void RayBand::fill(const Pinhole& cam, const CameraPose& pose, int first_row, int row_count) {
+  row0 = first_row;
+  rows = row_count;
+  cols = cam.width_px;
+  origin = pose.position_m;
+  for (auto* v : {&dx, &dy, &dz}) v->resize(size_t(size()));
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const Eigen::Vector3d d = (pose.world_from_camera * cam.ray(c, row0 + r)).normalized();
+      const size_t p = size_t(r) * cols + c;
+      dx[p] = d.x();
+      dy[p] = d.y();
+      dz[p] = d.z();
+    }
+}
+
+void terrain_hits(const Terrain& terrain, const Pinhole& cam, const CameraPose& pose,
+                  const RayBand& rays, double t_max, TerrainRasterScratch& s, double* t) {
+  const int n = rays.size();
+  const Eigen::Vector3d& o = rays.origin;
+  const double min_h = terrain.min_height_m(), max_h = terrain.max_height_m();
+  for (auto* v : {&s.t_lo, &s.t_hi, &s.inv_dx, &s.inv_dy}) v->resize(size_t(n));
+  for (int p = 0; p < n; ++p) {
+    // The part of the ray inside the height range, as Terrain::intersect.
+    const double dz = rays.dz[size_t(p)];
+    double ta = 0, tb = t_max;
+    if (dz < 0) {
+      if (o.z() > max_h) ta = (max_h - o.z()) / dz;
+      tb = std::min(tb, (min_h - o.z()) / dz);
+    } else if (o.z() > max_h) {
+      tb = -1;
+    } else if (dz > 0) {
+      tb = std::min(tb, (max_h - o.z()) / dz);
+    }
+    s.t_lo[size_t(p)] = ta;
+    s.t_hi[size_t(p)] = tb;
+    const double dx = rays.dx[size_t(p)], dy = rays.dy[size_t(p)];
+    s.inv_dx[size_t(p)] = std::abs(dx) < 1e-15 ? 0.0 : 1.0 / dx;
+    s.inv_dy[size_t(p)] = std::abs(dy) < 1e-15 ? 0.0 : 1.0 / dy;
+    t[p] = kInf;
+  }
+  const Terrain::Grid g = terrain.grid();
+  if (g.h && !raster_grid(terrain, cam, pose, rays, s, t)) {
+    for (int p = 0; p < n; ++p) {
+      const Eigen::Vector3d d(rays.dx[size_t(p)], rays.dy[size_t(p)], rays.dz[size_t(p)]);
+      double th;
+      t[p] = terrain.intersect(o, d, t_max, &th) ? th : kInf;
+    }
+    return;
+  }
+  // The plane Z = 0 beyond the grid, as Terrain::intersect.
+  if (!(o.z() > 0)) return;
+  for (int p = 0; p < n; ++p) {
+    const double dz = rays.dz[size_t(p)];
+    if (!(dz < 0) || s.t_lo[size_t(p)] > s.t_hi[size_t(p)]) continue;
+    const double tp = -o.z() / dz;
+    const double px = o.x() + tp * rays.dx[size_t(p)], py = o.y() + tp * rays.dy[size_t(p)];
+    const bool outside = !g.h || px < g.x0_m || py < g.y0_m ||
+                         px > g.x0_m + (g.nx - 1) * g.cell_m || py > g.y0_m + (g.ny - 1) * g.cell_m;
+    if (outside && tp > 0 && tp <= t_max) t[p] = std::min(t[p], tp);
+  }
+}
+
+}  // namespace nadir::sim
