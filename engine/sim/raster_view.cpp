@@ -126,38 +126,47 @@ void RasterView::cable_hits(RasterScratch& s) const {
   }
 }
 
-cv::Vec3f RasterView::shade(RasterScratch& s, int p) const {
+// The robot, last of the reference's objects, inside its box.
+void RasterView::robot_hits(RasterScratch& s) const {
+  const RayBand& rays = s.rays;
+  const int q0 = std::max(robot_box_.r0, rays.row0);
+  const int q1 = std::min(robot_box_.r1, rays.row0 + rays.rows - 1);
+  for (int row = q0; row <= q1; ++row)
+    for (int col = robot_box_.c0; col <= robot_box_.c1; ++col) {
+      const size_t p = size_t(row - rays.row0) * rays.cols + col;
+      const Eigen::Vector3d d(rays.dx[p], rays.dy[p], rays.dz[p]);
+      double t;
+      Eigen::Vector3d normal;
+      if (world_.robot.intersect(rays.origin, d, s.t_best[p], &t, &normal, &s.albedo[p])) {
+        s.t_best[p] = t;
+        s.kind[p] = std::uint8_t(HitKind::kRobot);
+        s.normal[p] = normal;
+      }
+    }
+}
+
+// The surface point, normal and albedo of each pixel's hit, and its
+// Lambert factor before shadows.
+void RasterView::surfaces(RasterScratch& s) const {
   const RayBand& rays = s.rays;
   const Eigen::Vector3d& o = rays.origin;
-  const Eigen::Vector3d d(rays.dx[size_t(p)], rays.dy[size_t(p)], rays.dz[size_t(p)]);
-  double best = s.t_best[size_t(p)];
-  HitKind kind = HitKind(s.kind[size_t(p)]);
-  Eigen::Vector3d normal;
-  Eigen::Vector3f albedo;
-  const int row = rays.row0 + p / rays.cols, col = p % rays.cols;
-  if (row >= robot_box_.r0 && row <= robot_box_.r1 && col >= robot_box_.c0 &&
-      col <= robot_box_.c1) {
-    double t;
-    if (world_.robot.intersect(o, d, best, &t, &normal, &albedo)) {
-      best = t;
-      kind = HitKind::kRobot;
+  const Terrain* terrain = world_.terrain.get();
+  for (size_t p = 0; p < size_t(rays.size()); ++p) {
+    const HitKind kind = HitKind(s.kind[p]);
+    if (kind == HitKind::kNone) continue;
+    const Eigen::Vector3d d(rays.dx[p], rays.dy[p], rays.dz[p]);
+    const Eigen::Vector3d point = o + s.t_best[p] * d;
+    s.point[p] = point;
+    if (kind == HitKind::kTerrain) {
+      s.normal[p] = terrain->normal(point.x(), point.y());
+      s.albedo[p] = terrain->albedo(point.x(), point.y());
+    } else if (kind == HitKind::kCable) {
+      const Cable& c = world_.cables[size_t(s.index[p])];
+      s.normal[p] = c.normal_at(s.segment[p], point);
+      s.albedo[p] = c.spec().albedo;
     }
+    s.lambert[p] = std::max(0.0, s.normal[p].dot(sun_));
   }
-  if (kind == HitKind::kNone) return sky_radiance();
-  const Eigen::Vector3d point = o + best * d;
-  if (kind == HitKind::kTerrain) {
-    normal = world_.terrain->normal(point.x(), point.y());
-    albedo = world_.terrain->albedo(point.x(), point.y());
-  } else if (kind == HitKind::kCable) {
-    const Cable& c = world_.cables[size_t(s.index[size_t(p)])];
-    normal = c.normal_at(s.segment[size_t(p)], point);
-    albedo = c.spec().albedo;
-  }
-  const LightingSpec& l = world_.spec.lighting;
-  double lambert = std::max(0.0, normal.dot(sun_));
-  if (lambert > 0 && l.shadows && shadows_.in_shadow(shadow_origin(point, normal), kind))
-    lambert = 0;
-  return lit_radiance(albedo, lambert, l);
 }
 
 void RasterView::radiance_rows(int row0, int rows, RasterScratch& s, cv::Vec3f* out) const {
@@ -168,6 +177,10 @@ void RasterView::radiance_rows(int row0, int rows, RasterScratch& s, cv::Vec3f* 
   s.kind.resize(n);
   s.index.resize(n);
   s.segment.resize(n);
+  s.point.resize(n);
+  s.normal.resize(n);
+  s.albedo.resize(n);
+  s.lambert.resize(n);
   if (world_.terrain) {
     terrain_hits(*world_.terrain, camera_, pose_, s.rays, kTMax, s.terrain, s.t_terrain.data());
   } else {
@@ -179,7 +192,17 @@ void RasterView::radiance_rows(int row0, int rows, RasterScratch& s, cv::Vec3f* 
     s.kind[p] = std::uint8_t(ground ? HitKind::kTerrain : HitKind::kNone);
   }
   cable_hits(s);
-  for (size_t p = 0; p < n; ++p) out[p] = shade(s, int(p));
+  robot_hits(s);
+  surfaces(s);
+  const LightingSpec& l = world_.spec.lighting;
+  if (l.shadows)
+    for (size_t p = 0; p < n; ++p)
+      if (s.kind[p] != std::uint8_t(HitKind::kNone) && s.lambert[p] > 0 &&
+          shadows_.in_shadow(shadow_origin(s.point[p], s.normal[p]), HitKind(s.kind[p])))
+        s.lambert[p] = 0;
+  for (size_t p = 0; p < n; ++p)
+    out[p] = s.kind[p] == std::uint8_t(HitKind::kNone) ? sky_radiance()
+                                                       : lit_radiance(s.albedo[p], s.lambert[p], l);
 }
 
 }  // namespace nadir::sim

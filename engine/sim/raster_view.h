@@ -26,6 +26,9 @@ struct RasterScratch {
   std::vector<double> t_terrain, t_best;
   std::vector<std::uint8_t> kind;
   std::vector<int> index, segment;
+  std::vector<Eigen::Vector3d> point, normal;
+  std::vector<Eigen::Vector3f> albedo;
+  std::vector<double> lambert;
   std::vector<cv::Vec3f> radiance, sum;
 };
 
@@ -62,7 +65,8 @@ class RasterView {
   template <typename Points>
   ScreenBox project_box(const Points& corners) const;
   void cable_hits(RasterScratch& s) const;
-  cv::Vec3f shade(RasterScratch& s, int p) const;
+  void robot_hits(RasterScratch& s) const;
+  void surfaces(RasterScratch& s) const;
 
   const World& world_;
   const ShadowCaster& shadows_;

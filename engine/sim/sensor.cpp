@@ -22,9 +22,11 @@ void radiance_row_to_bgr8(const cv::Vec3f* in, int row, int cols, const SensorNo
       float v = 255.0f * in[c][2 - k];  // RGB -> BGR
       const std::uint64_t a = hash3_key(px);
       const std::uint32_t h1 = hash3_mix(a ^ key1), h2 = hash3_mix(a ^ key2);
-      const float s = float(h1 & 0xFFFF) + float(h1 >> 16) + float(h2 & 0xFFFF) + float(h2 >> 16);
-      // Sum of 4 uniforms on [0, 65536): mean 131070, std 37837.
-      v += sigma * (s - 131070.0f) / 37837.0f;
+      // Sum of 4 uniforms on [0, 65536): mean 131070, std 37837. Integers
+      // below 2^24 are exact in float, so summing them as integers gives the
+      // float sum of the four, and subtracting the mean is exact too.
+      const int s = int((h1 & 0xFFFF) + (h1 >> 16) + (h2 & 0xFFFF) + (h2 >> 16)) - 131070;
+      v += sigma * float(s) / 37837.0f;
       out[c][k] = cv::saturate_cast<uchar>(v);
     }
   }

@@ -10,71 +10,20 @@
 
 #include "engine/sim/cable.h"
 #include "engine/sim/patch_root.h"
+#include "engine/sim/sun_sweep.h"
 
 namespace nadir::sim {
 namespace {
 constexpr double kSlack_m = 1e-6;  // bounds grow by this (rounding)
 constexpr int kMaxBinsPerAxis = 256;
-constexpr int kSweepCells = 4;  // cells per sweep-map block side
 }  // namespace
 
 ShadowCaster::ShadowCaster(const World& world, const Eigen::Vector3d& sun)
     : world_(world), sun_(sun) {
   if (world_.terrain) grid_ = world_.terrain->grid();
-  build_terrain_sweep();
+  inv_cell_ = grid_.h ? 1.0 / grid_.cell_m : 0.0;
+  sweep_ = sun_sweep(world_.terrain, sun_);
   build_shadow_bins();
-}
-
-// A ray leaving block B at height >= the terrain's lowest point is below its
-// top for a horizontal run of at most reach = (max - min) / tan(elevation);
-// it crosses only blocks within sqrt(2) blocks (half diagonals of both) of
-// the run from B's centre. The highest sample of those bounds what it can
-// still hit, from anywhere in B.
-void ShadowCaster::build_terrain_sweep() {
-  const Terrain::Grid& g = grid_;
-  const double horiz = std::hypot(sun_.x(), sun_.y());
-  if (!g.h || !(sun_.z() > 1e-6)) return;
-  const Terrain& t = *world_.terrain;
-  blocks_x_ = (g.nx - 2) / kSweepCells + 1;  // cells j in block j / kSweepCells
-  blocks_y_ = (g.ny - 2) / kSweepCells + 1;
-  std::vector<float> block_max(size_t(blocks_x_) * blocks_y_,
-                               -std::numeric_limits<float>::infinity());
-  for (int i = 0; i < g.ny; ++i) {
-    // Sample i bounds the cells of rows i - 1 and i.
-    for (int bi = std::max(0, i - 1) / kSweepCells; bi <= std::min(g.ny - 2, i) / kSweepCells; ++bi)
-      for (int j = 0; j < g.nx; ++j) {
-        const float h = g.h[size_t(i) * g.nx + j];
-        for (int bj = std::max(0, j - 1) / kSweepCells; bj <= std::min(g.nx - 2, j) / kSweepCells;
-             ++bj) {
-          float& m = block_max[size_t(bi) * blocks_x_ + bj];
-          m = std::max(m, h);
-        }
-      }
-  }
-  const double block_m = kSweepCells * g.cell_m;
-  const double reach = (t.max_height_m() - t.min_height_m()) * horiz / sun_.z() / block_m;
-  const double ux = horiz > 0 ? sun_.x() / horiz : 0, uy = horiz > 0 ? sun_.y() / horiz : 0;
-  std::vector<std::pair<int, int>> offsets;
-  const int lo_j = int(std::floor(std::min(0.0, reach * ux))) - 2;
-  const int hi_j = int(std::ceil(std::max(0.0, reach * ux))) + 2;
-  const int lo_i = int(std::floor(std::min(0.0, reach * uy))) - 2;
-  const int hi_i = int(std::ceil(std::max(0.0, reach * uy))) + 2;
-  for (int di = lo_i; di <= hi_i; ++di)
-    for (int dj = lo_j; dj <= hi_j; ++dj) {
-      const double along = std::clamp(dj * ux + di * uy, 0.0, reach);
-      if (std::hypot(dj - along * ux, di - along * uy) <= std::sqrt(2.0) + 1e-9)
-        offsets.emplace_back(dj, di);
-    }
-  sweep_max_.assign(block_max.size(), -std::numeric_limits<float>::infinity());
-  for (int bi = 0; bi < blocks_y_; ++bi)
-    for (int bj = 0; bj < blocks_x_; ++bj) {
-      float& m = sweep_max_[size_t(bi) * blocks_x_ + bj];
-      for (const auto& [dj, di] : offsets) {
-        const int j = bj + dj, i = bi + di;
-        if (j >= 0 && j < blocks_x_ && i >= 0 && i < blocks_y_)
-          m = std::max(m, block_max[size_t(i) * blocks_x_ + j]);
-      }
-    }
 }
 
 void ShadowCaster::build_shadow_bins() {
@@ -120,6 +69,7 @@ void ShadowCaster::build_shadow_bins() {
     v_hi = std::max(v_hi, b.v_hi);
   }
   bin_m_ = std::max({0.03, (u_hi - u0_) / kMaxBinsPerAxis, (v_hi - v0_) / kMaxBinsPerAxis});
+  inv_bin_ = 1.0 / bin_m_;
   bins_u_ = int(std::floor((u_hi - u0_) / bin_m_)) + 1;
   bins_v_ = int(std::floor((v_hi - v0_) / bin_m_)) + 1;
   auto bin_range = [&](const Box& b, int* j0, int* j1, int* i0, int* i1) {
@@ -148,7 +98,7 @@ void ShadowCaster::build_shadow_bins() {
 
 bool ShadowCaster::cables_block(const Eigen::Vector3d& o, double u, double v) const {
   if (entries_.empty()) return false;
-  const double fu = (u - u0_) / bin_m_, fv = (v - v0_) / bin_m_;
+  const double fu = (u - u0_) * inv_bin_, fv = (v - v0_) * inv_bin_;
   if (!(fu >= 0 && fv >= 0 && fu < bins_u_ && fv < bins_v_)) return false;
   const size_t bin = size_t(int(fv)) * bins_u_ + size_t(int(fu));
   double t;
@@ -164,26 +114,25 @@ bool ShadowCaster::cables_block(const Eigen::Vector3d& o, double u, double v) co
 
 bool ShadowCaster::terrain_blocks(const Eigen::Vector3d& o) const {
   const Terrain::Grid& g = grid_;
-  const bool mapped = !sweep_max_.empty() && o.z() >= world_.terrain->min_height_m() &&
-                      o.x() >= g.x0_m && o.y() >= g.y0_m &&
-                      o.x() <= g.x0_m + (g.nx - 1) * g.cell_m &&
-                      o.y() <= g.y0_m + (g.ny - 1) * g.cell_m;
-  if (!mapped) {
+  const Terrain& terrain = *world_.terrain;
+  const double fx = (o.x() - g.x0_m) * inv_cell_, fy = (o.y() - g.y0_m) * inv_cell_;
+  if (!sweep_ || !(o.z() >= terrain.min_height_m()) || !(fx >= 0) || !(fy >= 0) ||
+      !(fx <= g.nx - 1) || !(fy <= g.ny - 1)) {
     double t;
-    return world_.terrain->intersect(o, sun_, 1e3, &t);
+    return terrain.intersect(o, sun_, 1e3, &t);
   }
-  return march_cells(o);
+  const int j = std::min(int(fx), g.nx - 2), i = std::min(int(fy), g.ny - 2);
+  if (o.z() > sweep_->clear_at_cell(j, i)) return false;  // rising from above all it can meet
+  return march_cells(o, j, i);
 }
 
 // The grid walk of Terrain::intersect at cell level, for a rising ray that
-// starts inside the grid: it ends when the ray is above all that the sweep
+// starts in cell (j, i): it ends when the ray is above all that the sweep
 // map says it can still pass over from the block it is in.
-bool ShadowCaster::march_cells(const Eigen::Vector3d& origin) const {
+bool ShadowCaster::march_cells(const Eigen::Vector3d& origin, int j, int i) const {
   const Terrain::Grid& g = grid_;
   const double o[3] = {origin.x(), origin.y(), origin.z()}, d[3] = {sun_.x(), sun_.y(), sun_.z()};
   const double cell = g.cell_m, inv_cell = 1.0 / cell;
-  int j = std::clamp(int(std::floor((o[0] - g.x0_m) * inv_cell)), 0, g.nx - 2);
-  int i = std::clamp(int(std::floor((o[1] - g.y0_m) * inv_cell)), 0, g.ny - 2);
   const bool has_x = std::abs(d[0]) > 1e-15, has_y = std::abs(d[1]) > 1e-15;
   const int sj = d[0] > 0 ? 1 : -1, si = d[1] > 0 ? 1 : -1;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -195,8 +144,6 @@ bool ShadowCaster::march_cells(const Eigen::Vector3d& origin) const {
   const double t_top = std::min(1e3, (world_.terrain->max_height_m() - o[2]) / d[2]);
   double t = 0, hit;
   while (true) {
-    const float top = sweep_max_[size_t(i / kSweepCells) * blocks_x_ + size_t(j / kSweepCells)];
-    if (o[2] + d[2] * t > top) return false;  // rising from above all it can still meet
     const double te = std::min({tx, ty, t_top});
     if (te > t) {
       const float* r0 = g.h + size_t(i) * g.nx + j;
@@ -213,7 +160,8 @@ bool ShadowCaster::march_cells(const Eigen::Vector3d& origin) const {
       i += si;
       ty += dty;
     }
-    if (j < 0 || j > g.nx - 2 || i < 0 || i > g.ny - 2) return false;
+    if (unsigned(j) > unsigned(g.nx - 2) || unsigned(i) > unsigned(g.ny - 2)) return false;
+    if (o[2] + d[2] * t > sweep_->clear_at_cell(j, i)) return false;
   }
 }
 

@@ -124,15 +124,33 @@ inline double Terrain::height_m(double x_m, double y_m) const {
 
 inline Eigen::Vector3d Terrain::normal(double x_m, double y_m) const {
   const double e = spec_.cell_m;
-  const double gx = (height_m(x_m + e, y_m) - height_m(x_m - e, y_m)) / (2 * e);
-  const double gy = (height_m(x_m, y_m + e) - height_m(x_m, y_m - e)) / (2 * e);
+  double gx, gy;
+  const double cell = spec_.cell_m;
+  const double fxm = (x_m - e - x0_) / cell, fxp = (x_m + e - x0_) / cell;
+  const double fym = (y_m - e - y0_) / cell, fyp = (y_m + e - y0_) / cell;
+  if (!h_.empty() && fxm >= 0 && fym >= 0 && fxp <= nx_ - 1 && fyp <= ny_ - 1) {
+    // All four samples inside: height_m's arithmetic without its checks.
+    const double fx = (x_m - x0_) / cell, fy = (y_m - y0_) / cell;
+    auto at = [&](double fxk, double fyk) {
+      const int j = std::min(int(fxk), nx_ - 2), i = std::min(int(fyk), ny_ - 2);
+      const double u = fxk - j, v = fyk - i;
+      const float* r0 = &h_[size_t(i) * nx_ + j];
+      const float* r1 = r0 + nx_;
+      return (1 - v) * ((1 - u) * r0[0] + u * r0[1]) + v * ((1 - u) * r1[0] + u * r1[1]);
+    };
+    gx = (at(fxp, fy) - at(fxm, fy)) / (2 * e);
+    gy = (at(fx, fyp) - at(fx, fym)) / (2 * e);
+  } else {
+    gx = (height_m(x_m + e, y_m) - height_m(x_m - e, y_m)) / (2 * e);
+    gy = (height_m(x_m, y_m + e) - height_m(x_m, y_m - e)) / (2 * e);
+  }
   return Eigen::Vector3d(-gx, -gy, 1).normalized();
 }
 
 inline Eigen::Vector3f Terrain::albedo(double x_m, double y_m) const {
   const double tx = spec_.texel_m;
   const double fx = (x_m - tex_x0_) / tx, fy = (y_m - tex_y0_) / tx;
-  if (albedo_.empty() || fx < 0 || fy < 0 || fx > albedo_.cols - 1 || fy > albedo_.rows - 1)
+  if (albedo_.data == nullptr || fx < 0 || fy < 0 || fx > albedo_.cols - 1 || fy > albedo_.rows - 1)
     return albedo_beyond(x_m, y_m);
   const int j = std::min(int(fx), albedo_.cols - 2), i = std::min(int(fy), albedo_.rows - 2);
   const float u = float(fx - j), v = float(fy - i);

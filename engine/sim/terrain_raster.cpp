@@ -17,53 +17,122 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMarginPx = 1e-3;  // projected boxes grow by this (rounding)
 
-struct CellRange {  // cells [j0, j1] x [i0, i1], inclusive
-  int j0 = 0, j1 = -1, i0 = 0, i1 = -1;
-  bool empty() const { return j1 < j0 || i1 < i0; }
-};
+using Span = TerrainRasterScratch::Span;
+// The cells a band's rays can hit between heights z_lo and z_hi: per cell
+// row, the columns that the band's footprint reaches. The footprint is the
+// convex hull of the 8 points where the band's corner rays (columns
+// -1..cols, rows row_lo..row_hi) cross the two heights; every such hit lies
+// in it. False when a corner ray does not go down to the heights.
+using Footprint = TerrainRasterScratch::Footprint;
 
-// The cells holding every point where a ray through the band's pixels
-// (columns -1..cols, rows row_lo..row_hi) is between heights z_lo and z_hi.
-// False when a corner ray does not reach the slab going down.
-bool slab_cells(const Terrain::Grid& g, const Pinhole& cam, const CameraPose& pose, double row_lo,
-                double row_hi, double z_lo, double z_hi, CellRange* range) {
+// Convex hull of a few points (monotone chain), counter-clockwise.
+std::vector<Eigen::Vector2d> hull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k > 1 ? k - 1 : k);
+  return h;
+}
+
+bool footprint(const Terrain::Grid& g, const Pinhole& cam, const CameraPose& pose, double row_lo,
+               double row_hi, double z_lo, double z_hi, Footprint* f) {
   const Eigen::Vector3d& o = pose.position_m;
   if (!(o.z() > z_hi)) return false;
-  double x_lo = kInf, x_hi = -kInf, y_lo = kInf, y_hi = -kInf;
+  std::vector<Eigen::Vector2d> pts;
   for (const double col : {-1.0, double(cam.width_px)}) {
     for (const double row : {row_lo, row_hi}) {
       const Eigen::Vector3d d = pose.world_from_camera * cam.ray(col, row);
       if (!(d.z() < -1e-9 * d.norm())) return false;
       for (const double z : {z_lo, z_hi}) {
         const double t = (z - o.z()) / d.z();
-        x_lo = std::min(x_lo, o.x() + t * d.x());
-        x_hi = std::max(x_hi, o.x() + t * d.x());
-        y_lo = std::min(y_lo, o.y() + t * d.y());
-        y_hi = std::max(y_hi, o.y() + t * d.y());
+        pts.emplace_back(o.x() + t * d.x(), o.y() + t * d.y());
       }
     }
+  }
+  const std::vector<Eigen::Vector2d> h = hull(pts);
+  double y_lo = kInf, y_hi = -kInf;
+  for (const Eigen::Vector2d& q : h) {
+    y_lo = std::min(y_lo, q.y());
+    y_hi = std::max(y_hi, q.y());
   }
   // One cell of slack on each side covers rounding at cell borders.
   auto index = [](double v, double v0, double cell, int n_cells) {
     return int(std::clamp(std::floor((v - v0) / cell), -2.0, double(n_cells + 1)));
   };
-  range->j0 = std::max(0, index(x_lo, g.x0_m, g.cell_m, g.nx - 1) - 1);
-  range->j1 = std::min(g.nx - 2, index(x_hi, g.x0_m, g.cell_m, g.nx - 1) + 1);
-  range->i0 = std::max(0, index(y_lo, g.y0_m, g.cell_m, g.ny - 1) - 1);
-  range->i1 = std::min(g.ny - 2, index(y_hi, g.y0_m, g.cell_m, g.ny - 1) + 1);
+  f->i0 = std::max(0, index(y_lo, g.y0_m, g.cell_m, g.ny - 1) - 1);
+  const int i1 = std::min(g.ny - 2, index(y_hi, g.y0_m, g.cell_m, g.ny - 1) + 1);
+  f->rows.assign(size_t(std::max(0, i1 - f->i0 + 1)), Span{});
+  for (int i = f->i0; i <= i1; ++i) {
+    // The hull's x extent over the cell row's y range.
+    const double ya = g.y0_m + i * g.cell_m, yb = ya + g.cell_m;
+    double x_lo = kInf, x_hi = -kInf;
+    for (size_t k = 0; k < h.size(); ++k) {
+      const Eigen::Vector2d &a = h[k], &b = h[(k + 1) % h.size()];
+      const double lo = std::max(ya, std::min(a.y(), b.y())),
+                   hi = std::min(yb, std::max(a.y(), b.y()));
+      if (lo > hi) continue;
+      for (const double y : {lo, hi}) {
+        const double x =
+            a.y() == b.y() ? a.x() : a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+        x_lo = std::min({x_lo, x, a.y() == b.y() ? b.x() : x});
+        x_hi = std::max({x_hi, x, a.y() == b.y() ? b.x() : x});
+      }
+    }
+    if (x_lo > x_hi) continue;
+    Span& sp = f->rows[size_t(i - f->i0)];
+    sp.j0 = std::max(0, index(x_lo, g.x0_m, g.cell_m, g.nx - 1) - 1);
+    sp.j1 = std::min(g.nx - 2, index(x_hi, g.x0_m, g.cell_m, g.nx - 1) + 1);
+  }
   return true;
 }
 
-// Height bounds of the surface over a range of cells, from the mip tiles.
-void height_bounds(const Terrain::Grid& g, const CellRange& r, double* z_lo, double* z_hi) {
+// Height bounds of the surface over a footprint's cells, from the mip tiles.
+void height_bounds(const Terrain::Grid& g, const Footprint& f, double* z_lo, double* z_hi) {
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int ti = r.i0 / g.tile_cells; ti <= r.i1 / g.tile_cells; ++ti)
-    for (int tj = r.j0 / g.tile_cells; tj <= r.j1 / g.tile_cells; ++tj) {
+  const int n = int(f.rows.size());
+  for (int r = 0; r < n;) {
+    // The cell rows of one tile row, their spans merged.
+    const int ti = (f.i0 + r) / g.tile_cells;
+    int j0 = g.nx, j1 = -1;
+    for (; r < n && (f.i0 + r) / g.tile_cells == ti; ++r)
+      if (!f.rows[size_t(r)].empty()) {
+        j0 = std::min(j0, f.rows[size_t(r)].j0);
+        j1 = std::max(j1, f.rows[size_t(r)].j1);
+      }
+    for (int tj = j1 < j0 ? 1 : j0 / g.tile_cells; tj <= j1 / g.tile_cells && j1 >= j0; ++tj) {
       lo = std::min(lo, g.tile_min[size_t(ti) * g.tiles_x + tj]);
       hi = std::max(hi, g.tile_max[size_t(ti) * g.tiles_x + tj]);
     }
+  }
   *z_lo = lo;
   *z_hi = hi;
+}
+
+// Both footprints hold every hit: keep what both allow.
+void intersect_footprints(Footprint* a, const Footprint& b) {
+  for (size_t r = 0; r < a->rows.size(); ++r) {
+    const int i = a->i0 + int(r), rb = i - b.i0;
+    Span& s = a->rows[r];
+    if (rb < 0 || rb >= int(b.rows.size())) {
+      s = Span{};
+      continue;
+    }
+    s.j0 = std::max(s.j0, b.rows[size_t(rb)].j0);
+    s.j1 = std::min(s.j1, b.rows[size_t(rb)].j1);
+  }
 }
 
 // Projects the samples of grid row i, columns j0..j0 + n - 1; false if one
@@ -123,6 +192,19 @@ struct CellTest {
   }
 };
 
+// floor / ceil of a value clamped to a few pixels around the image (no libm
+// call: without SSE4.1 std::floor is a function call per cell).
+int floor_px(double x, double lo, double hi) {
+  x = std::clamp(x, lo, hi);
+  const int f = int(x);
+  return f > x ? f - 1 : f;
+}
+int ceil_px(double x, double lo, double hi) {
+  x = std::clamp(x, lo, hi);
+  const int c = int(x);
+  return c < x ? c + 1 : c;
+}
+
 // The pixels of the band inside the box of a cell's projected corners.
 void test_cell(const CellTest& test, const double* u, const double* v, int j, int i, double* t) {
   const RayBand& rays = test.rays;
@@ -131,10 +213,10 @@ void test_cell(const CellTest& test, const double* u, const double* v, int j, in
   const double last_row = rays.row0 + rays.rows - 1;
   if (v_hi + kMarginPx < rays.row0 || v_lo - kMarginPx > last_row) return;
   if (u_hi + kMarginPx < 0 || u_lo - kMarginPx > rays.cols - 1) return;
-  const int c0 = std::max(0, int(std::ceil(u_lo - kMarginPx)));
-  const int c1 = std::min(rays.cols - 1, int(std::floor(u_hi + kMarginPx)));
-  const int q0 = std::max(rays.row0, int(std::ceil(v_lo - kMarginPx)));
-  const int q1 = std::min(int(last_row), int(std::floor(v_hi + kMarginPx)));
+  const int c0 = ceil_px(u_lo - kMarginPx, 0, rays.cols - 1);
+  const int c1 = floor_px(u_hi + kMarginPx, 0, rays.cols - 1);
+  const int q0 = ceil_px(v_lo - kMarginPx, rays.row0, last_row);
+  const int q1 = floor_px(v_hi + kMarginPx, rays.row0, last_row);
   for (int row = q0; row <= q1; ++row) {
     const int base = (row - rays.row0) * rays.cols;
     for (int col = c0; col <= c1; ++col) test(j, i, base + col, t);
@@ -147,37 +229,54 @@ bool raster_grid(const Terrain& terrain, const Pinhole& cam, const CameraPose& p
                  const RayBand& rays, TerrainRasterScratch& s, double* t) {
   const Terrain::Grid g = terrain.grid();
   const double row_lo = rays.row0 - 1.0, row_hi = rays.row0 + rays.rows;
-  CellRange range;
+  Footprint& f = s.footprint;
   double z_lo = terrain.min_height_m(), z_hi = terrain.max_height_m();
-  if (!slab_cells(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &range)) return false;
-  if (range.empty()) return true;
-  height_bounds(g, range, &z_lo, &z_hi);
-  CellRange narrow;
-  if (!slab_cells(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &narrow)) return false;
-  range = {std::max(range.j0, narrow.j0), std::min(range.j1, narrow.j1),
-           std::max(range.i0, narrow.i0), std::min(range.i1, narrow.i1)};
-  if (range.empty()) return true;
+  if (!footprint(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &f)) return false;
+  if (f.rows.empty()) return true;
+  height_bounds(g, f, &z_lo, &z_hi);
+  if (z_lo > z_hi) return true;  // the footprint has no cells
+  Footprint& narrow = s.narrow;
+  if (!footprint(g, cam, pose, row_lo, row_hi, z_lo, z_hi, &narrow)) return false;
+  intersect_footprints(&f, narrow);
 
-  const int n = range.j1 - range.j0 + 2;  // samples per row
-  for (auto* b : {&s.u_prev, &s.v_prev, &s.u_cur, &s.v_cur}) b->resize(size_t(n));
   const Eigen::Matrix3d cam_from_world = pose.world_from_camera.transpose();
   const Eigen::Vector3d& o = pose.position_m;
-  if (!project_row(g, cam, cam_from_world, o, range.i0, range.j0, n, s.u_prev.data(),
-                   s.v_prev.data()))
-    return false;
   const CellTest test{g, rays, s, 1.0 / g.cell_m};
-  for (int i = range.i0; i <= range.i1; ++i) {
-    if (!project_row(g, cam, cam_from_world, o, i + 1, range.j0, n, s.u_cur.data(), s.v_cur.data()))
-      return false;
-    for (int k = 0; k + 1 < n; ++k) {
-      const double u[4] = {s.u_prev[size_t(k)], s.u_prev[size_t(k) + 1], s.u_cur[size_t(k)],
-                           s.u_cur[size_t(k) + 1]};
-      const double v[4] = {s.v_prev[size_t(k)], s.v_prev[size_t(k) + 1], s.v_cur[size_t(k)],
-                           s.v_cur[size_t(k) + 1]};
-      test_cell(test, u, v, range.j0 + k, i, t);
+  // Sample row r is projected over the columns both cell rows r - 1 and r
+  // use (u/v_prev: row i, u/v_cur: row i + 1, from column base_prev/cur).
+  auto samples = [&](int r) {
+    Span v;
+    v.j0 = g.nx;
+    for (const int i : {r - 1, r}) {
+      const int k = i - f.i0;
+      if (k < 0 || k >= int(f.rows.size()) || f.rows[size_t(k)].empty()) continue;
+      v.j0 = std::min(v.j0, f.rows[size_t(k)].j0);
+      v.j1 = std::max(v.j1, f.rows[size_t(k)].j1 + 1);
+    }
+    return v;
+  };
+  auto project = [&](int r, Span v, std::vector<double>& u, std::vector<double>& vv) {
+    if (v.empty()) return true;
+    u.resize(size_t(v.j1 - v.j0 + 1));
+    vv.resize(u.size());
+    return project_row(g, cam, cam_from_world, o, r, v.j0, int(u.size()), u.data(), vv.data());
+  };
+  Span prev = samples(f.i0);
+  if (!project(f.i0, prev, s.u_prev, s.v_prev)) return false;
+  for (size_t k = 0; k < f.rows.size(); ++k) {
+    const int i = f.i0 + int(k);
+    const Span cur = samples(i + 1);
+    if (!project(i + 1, cur, s.u_cur, s.v_cur)) return false;
+    const Span& cells = f.rows[k];
+    for (int j = cells.j0; j <= cells.j1; ++j) {
+      const size_t a = size_t(j - prev.j0), b = size_t(j - cur.j0);
+      const double u[4] = {s.u_prev[a], s.u_prev[a + 1], s.u_cur[b], s.u_cur[b + 1]};
+      const double v[4] = {s.v_prev[a], s.v_prev[a + 1], s.v_cur[b], s.v_cur[b + 1]};
+      test_cell(test, u, v, j, i, t);
     }
     std::swap(s.u_prev, s.u_cur);
     std::swap(s.v_prev, s.v_cur);
+    prev = cur;
   }
   return true;
 }
@@ -234,8 +333,17 @@ void terrain_hits(const Terrain& terrain, const Pinhole& cam, const CameraPose& 
     }
     return;
   }
-  // The plane Z = 0 beyond the grid, as Terrain::intersect.
+  // The plane Z = 0 beyond the grid, as Terrain::intersect; not reached when
+  // the band's whole footprint on it is inside the grid.
   if (!(o.z() > 0)) return;
+  if (g.h) {
+    Footprint& on_plane = s.narrow;
+    const double row_lo = rays.row0 - 1.0, row_hi = rays.row0 + rays.rows;
+    bool inside = footprint(g, cam, pose, row_lo, row_hi, 0, 0, &on_plane) && on_plane.i0 > 0 &&
+                  on_plane.i0 + int(on_plane.rows.size()) - 1 < g.ny - 2;
+    for (const Span& sp : on_plane.rows) inside = inside && sp.j0 > 0 && sp.j1 < g.nx - 2;
+    if (inside) return;
+  }
   for (int p = 0; p < n; ++p) {
     const double dz = rays.dz[size_t(p)];
     if (!(dz < 0) || s.t_lo[size_t(p)] > s.t_hi[size_t(p)]) continue;

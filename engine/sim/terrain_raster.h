@@ -30,8 +30,17 @@ struct RayBand {
 
 // Scratch memory of terrain_hits, reused from band to band.
 struct TerrainRasterScratch {
+  struct Span {  // cell columns [j0, j1]; empty when j1 < j0
+    int j0 = 0, j1 = -1;
+    bool empty() const { return j1 < j0; }
+  };
+  struct Footprint {  // per cell row i0.., the columns a band can see
+    int i0 = 0;
+    std::vector<Span> rows;
+  };
   std::vector<double> t_lo, t_hi, inv_dx, inv_dy;
   std::vector<double> u_prev, v_prev, u_cur, v_cur;
+  Footprint footprint, narrow;
 };
 
 // t[p] = distance to the first terrain hit of ray p within t_max (the grid,

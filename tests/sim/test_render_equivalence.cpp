@@ -56,6 +56,7 @@ struct Case {
   std::uint32_t seed;
   RobotState robot;
   bool vibration;
+  double yaw_deg = 0;  // the mission's second view is at 45
 };
 
 World build(const Case& c) {
@@ -71,6 +72,7 @@ World build(const Case& c) {
   spec.nadir.width_px /= 2;
   spec.nadir.height_px /= 2;
   spec.uav.vibration_enabled = c.vibration;
+  spec.uav.yaw_deg = c.yaw_deg;
   spec.robot_placement.state = c.robot;
   if (c.robot == RobotState::kOnGround) spec.robot_placement.position_m = {0.25, -0.15};
   if (c.robot == RobotState::kHanging) spec.uav.tether_m = 1.2;
@@ -84,7 +86,7 @@ std::string name(const Case& c) {
          (c.robot == RobotState::kOnGround  ? " robot on ground"
           : c.robot == RobotState::kHanging ? " robot hanging"
                                             : "") +
-         (c.vibration ? " vibrating" : "");
+         (c.vibration ? " vibrating" : "") + " yaw " + std::to_string(int(c.yaw_deg));
 }
 
 void expect_same_images(const World& w, const std::string& what, int threads) {
@@ -101,10 +103,10 @@ void expect_same_images(const World& w, const std::string& what, int threads) {
 TEST(RenderEquivalence, EveryScene) {
   const Case cases[] = {
       {"mission_default", 1, RobotState::kOnGround, false},
-      {"mission_default", 2, RobotState::kHanging, true},
+      {"mission_default", 2, RobotState::kHanging, true, 45},
       {"mission_default", 3, RobotState::kStowed, false},
       {"pallet_site", 4, RobotState::kOnGround, true},
-      {"crossing_cables", 5, RobotState::kStowed, false},
+      {"crossing_cables", 5, RobotState::kStowed, false, 30},
       {"cable_parallel", 6, RobotState::kOnGround, false},
       {"ground_cable", 7, RobotState::kHanging, false},
       {"flat_no_cables", 8, RobotState::kOnGround, true},
@@ -118,9 +120,10 @@ TEST(RenderEquivalence, MissionSceneFullSize) {
   ASSERT_TRUE(s.ok());
   s->robot_placement.state = RobotState::kOnGround;
   s->robot_placement.position_m = {0.3, 0.0};
+  s->uav.yaw_deg = 45;
   Expected<World> w = World::build(*s);
   ASSERT_TRUE(w.ok());
-  expect_same_images(*w, "mission_default full size", 2);
+  expect_same_images(*w, "mission_default full size, yaw 45", 2);
 }
 
 // A tilted, high camera sees the grid's border and the plane beyond it; a
