@@ -162,7 +162,7 @@ struct CellTest {
   const TerrainRasterScratch& s;
   double inv_cell;
 
-  void operator()(int j, int i, int p, double* t) const {
+  [[gnu::always_inline]] inline void operator()(int j, int i, int p, double* t) const {
     const float* r0 = g.h + size_t(i) * g.nx + j;
     const float* r1 = r0 + g.nx;
     const double xa = g.x0_m + j * g.cell_m, ya = g.y0_m + i * g.cell_m;
@@ -205,21 +205,66 @@ int ceil_px(double x, double lo, double hi) {
   return c < x ? c + 1 : c;
 }
 
-// The pixels of the band inside the box of a cell's projected corners.
+// The pixels of the band inside a cell's projected corners: their convex
+// hull (grown by the margin) row by row when the four make a convex quad,
+// else the box around them.
 void test_cell(const CellTest& test, const double* u, const double* v, int j, int i, double* t) {
   const RayBand& rays = test.rays;
   const double u_lo = std::min({u[0], u[1], u[2], u[3]}), u_hi = std::max({u[0], u[1], u[2], u[3]});
   const double v_lo = std::min({v[0], v[1], v[2], v[3]}), v_hi = std::max({v[0], v[1], v[2], v[3]});
-  const double last_row = rays.row0 + rays.rows - 1;
+  const int last_row = rays.row0 + rays.rows - 1;
   if (v_hi + kMarginPx < rays.row0 || v_lo - kMarginPx > last_row) return;
   if (u_hi + kMarginPx < 0 || u_lo - kMarginPx > rays.cols - 1) return;
   const int c0 = ceil_px(u_lo - kMarginPx, 0, rays.cols - 1);
   const int c1 = floor_px(u_hi + kMarginPx, 0, rays.cols - 1);
   const int q0 = ceil_px(v_lo - kMarginPx, rays.row0, last_row);
   const int q1 = floor_px(v_hi + kMarginPx, rays.row0, last_row);
+  if (c0 > c1 || q0 > q1) return;
+  // Around the quad: corners (j, i), (j + 1, i), (j + 1, i + 1), (j, i + 1).
+  const double px[4] = {u[0], u[1], u[3], u[2]}, py[4] = {v[0], v[1], v[3], v[2]};
+  double ex[4], ey[4];
+  for (int k = 0; k < 4; ++k) {
+    ex[k] = px[(k + 1) & 3] - px[k];
+    ey[k] = py[(k + 1) & 3] - py[k];
+  }
+  int turns = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double c = ex[k] * ey[(k + 1) & 3] - ey[k] * ex[(k + 1) & 3];
+    turns += c > 0 ? 1 : c < 0 ? -1 : 0;
+  }
+  if (turns != 4 && turns != -4) {  // not a strictly convex quad: the box
+    for (int row = q0; row <= q1; ++row) {
+      const int base = (row - rays.row0) * rays.cols;
+      for (int col = c0; col <= c1; ++col) test(j, i, base + col, t);
+    }
+    return;
+  }
+  // Inside edge k: a_k x + b_k(y) >= -margin |e_k| (a positive cross
+  // product with the edge for a counter-clockwise quad).
+  const double sign = turns > 0 ? 1.0 : -1.0;
+  double a[4], inv_a[4], m[4];
+  for (int k = 0; k < 4; ++k) {
+    a[k] = -sign * ey[k];
+    inv_a[k] = a[k] != 0 ? 1.0 / a[k] : 0.0;
+    m[k] = kMarginPx * std::sqrt(ex[k] * ex[k] + ey[k] * ey[k]);
+  }
   for (int row = q0; row <= q1; ++row) {
+    double x_lo = c0, x_hi = c1;
+    for (int k = 0; k < 4; ++k) {
+      // a x + b >= -m with b = sign (ex (y - py) + ey px).
+      const double b = sign * (ex[k] * (row - py[k]) + ey[k] * px[k]);
+      if (a[k] > 0) {
+        x_lo = std::max(x_lo, (-m[k] - b) * inv_a[k] - kMarginPx);
+      } else if (a[k] < 0) {
+        x_hi = std::min(x_hi, (-m[k] - b) * inv_a[k] + kMarginPx);
+      } else if (b < -m[k]) {
+        x_hi = -1;
+      }
+    }
+    if (x_lo > x_hi) continue;
     const int base = (row - rays.row0) * rays.cols;
-    for (int col = c0; col <= c1; ++col) test(j, i, base + col, t);
+    const int lo = ceil_px(x_lo, c0, c1), hi = floor_px(x_hi, c0, c1);
+    for (int col = lo; col <= hi; ++col) test(j, i, base + col, t);
   }
 }
 
@@ -341,7 +386,8 @@ void terrain_hits(const Terrain& terrain, const Pinhole& cam, const CameraPose& 
     const double row_lo = rays.row0 - 1.0, row_hi = rays.row0 + rays.rows;
     bool inside = footprint(g, cam, pose, row_lo, row_hi, 0, 0, &on_plane) && on_plane.i0 > 0 &&
                   on_plane.i0 + int(on_plane.rows.size()) - 1 < g.ny - 2;
-    for (const Span& sp : on_plane.rows) inside = inside && sp.j0 > 0 && sp.j1 < g.nx - 2;
+    for (const Span& sp : on_plane.rows)
+      inside = inside && (sp.empty() || (sp.j0 > 0 && sp.j1 < g.nx - 2));
     if (inside) return;
   }
   for (int p = 0; p < n; ++p) {
