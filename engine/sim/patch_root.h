@@ -37,24 +37,41 @@ inline bool first_root(double c2, double c1, double c0, double s_max, double* s)
   return true;
 }
 
+// One cell's bilinear patch: h(u, v) = A + B u + C v + D u v over the unit
+// square from the corner (xa, ya), and its highest corner.
+struct Patch {
+  double xa, ya, A, B, C, D, z_max;
+  // Corner heights r0[0], r0[1] (row at ya) and r1[0], r1[1] (row at ya + cell).
+  Patch(const float* r0, const float* r1, double xa_m, double ya_m)
+      : xa(xa_m),
+        ya(ya_m),
+        A(r0[0]),
+        B(r0[1] - r0[0]),  // in float, as the reference
+        C(r1[0] - r0[0]),
+        D(r0[0] - r0[1] - r1[0] + r1[1]),
+        z_max(std::max({r0[0], r0[1], r1[0], r1[1]})) {}
+};
+
 // First t in [ta, tb] (tb > ta, the ray inside the cell's square) where the
-// ray o + t d meets the bilinear patch over the cell with lower-left corner
-// (xa, ya): corner heights r0[0], r0[1] (row at ya) and r1[0], r1[1] (row
-// at ya + cell). The algebra of Terrain::intersect_tile.
-inline bool patch_hit(const float* r0, const float* r1, double xa, double ya, double inv_cell,
-                      const double o[3], const double d[3], double ta, double tb, double* t) {
+// ray o + t d meets the patch. The algebra of Terrain::intersect_tile.
+inline bool patch_hit(const Patch& c, double inv_cell, const double o[3], const double d[3],
+                      double ta, double tb, double* t) {
   const double za = o[2] + d[2] * ta, zb = o[2] + d[2] * tb;
-  if (std::min(za, zb) > std::max({r0[0], r0[1], r1[0], r1[1]})) return false;
-  const double A = r0[0], B = r0[1] - r0[0], C = r1[0] - r0[0], D = r0[0] - r0[1] - r1[0] + r1[1];
-  const double u0 = (o[0] + d[0] * ta - xa) * inv_cell, v0 = (o[1] + d[1] * ta - ya) * inv_cell;
+  if (std::min(za, zb) > c.z_max) return false;
+  const double u0 = (o[0] + d[0] * ta - c.xa) * inv_cell, v0 = (o[1] + d[1] * ta - c.ya) * inv_cell;
   const double du = d[0] * inv_cell, dv = d[1] * inv_cell;
-  const double c2 = D * du * dv;
-  const double c1 = B * du + C * dv + D * (u0 * dv + v0 * du) - d[2];
-  const double c0 = A + B * u0 + C * v0 + D * u0 * v0 - za;
+  const double c2 = c.D * du * dv;
+  const double c1 = c.B * du + c.C * dv + c.D * (u0 * dv + v0 * du) - d[2];
+  const double c0 = c.A + c.B * u0 + c.C * v0 + c.D * u0 * v0 - za;
   double s;
   if (!first_root(c2, c1, c0, tb - ta, &s)) return false;
   *t = ta + s;
   return true;
+}
+
+inline bool patch_hit(const float* r0, const float* r1, double xa, double ya, double inv_cell,
+                      const double o[3], const double d[3], double ta, double tb, double* t) {
+  return patch_hit(Patch(r0, r1, xa, ya), inv_cell, o, d, ta, tb, t);
 }
 
 }  // namespace nadir::sim

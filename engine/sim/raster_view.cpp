@@ -158,8 +158,7 @@ void RasterView::surfaces(RasterScratch& s) const {
     const Eigen::Vector3d point = o + s.t_best[p] * d;
     s.point[p] = point;
     if (kind == HitKind::kTerrain) {
-      s.normal[p] = terrain->normal(point.x(), point.y());
-      s.albedo[p] = terrain->albedo(point.x(), point.y());
+      terrain->surface(point.x(), point.y(), &s.normal[p], &s.albedo[p]);
     } else if (kind == HitKind::kCable) {
       const Cable& c = world_.cables[size_t(s.index[p])];
       s.normal[p] = c.normal_at(s.segment[p], point);

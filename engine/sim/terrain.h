@@ -65,6 +65,10 @@ class Terrain {
   Eigen::Vector3d normal(double x_m, double y_m) const;
   // Linear RGB albedo in [0, 1] at a world point.
   Eigen::Vector3f albedo(double x_m, double y_m) const;
+  // normal() and albedo() together, as a renderer needs them per pixel: the
+  // same values to rounding (one cell lookup shared by the normal's four
+  // samples, reciprocals for divisions).
+  void surface(double x_m, double y_m, Eigen::Vector3d* normal, Eigen::Vector3f* albedo) const;
 
   // First intersection of the ray origin + t * dir (t in (0, t_max]) with the
   // surface; exact for the bilinear patches. Returns false on a miss.
@@ -99,7 +103,8 @@ class Terrain {
                       double t1, double* t_hit) const;
 
   TerrainSpec spec_;
-  int nx_ = 0, ny_ = 0;  // height samples
+  double inv_cell_ = 0, inv_texel_ = 0;  // 1 / cell_m, 1 / texel_m
+  int nx_ = 0, ny_ = 0;                  // height samples
   double x0_ = 0, y0_ = 0;
   std::vector<float> h_;           // ny_ * nx_, row = y index
   int tiles_x_ = 0, tiles_y_ = 0;  // coarse max/min mip for skipping
@@ -162,6 +167,46 @@ inline Eigen::Vector3f Terrain::albedo(double x_m, double y_m) const {
         ((1 - v) * ((1 - u) * r0[0][k] + u * r0[1][k]) + v * ((1 - u) * r1[0][k] + u * r1[1][k])) *
         (1.0f / 255.0f);
   return c;
+}
+
+inline void Terrain::surface(double x_m, double y_m, Eigen::Vector3d* normal,
+                             Eigen::Vector3f* albedo) const {
+  const double fx = (x_m - x0_) * inv_cell_, fy = (y_m - y0_) * inv_cell_;
+  // Strictly inside, so the samples one cell either side exist (elsewhere
+  // normal() decides, with its border rules).
+  if (!h_.empty() && fx >= 1 && fy >= 1 && fx < nx_ - 2 && fy < ny_ - 2) {
+    const int j = int(fx), i = int(fy);
+    const double u = fx - j, v = fy - i;
+    const float* r = &h_[size_t(i) * nx_ + j];  // sample (j, i)
+    const ptrdiff_t up = nx_;
+    // Along a row: the height at fraction u after sample k.
+    auto lerp = [u](const float* k) { return (1 - u) * k[0] + u * k[1]; };
+    auto blend = [v](double lo, double hi) { return (1 - v) * lo + v * hi; };
+    const double x_plus = blend(lerp(r + 1), lerp(r + up + 1));
+    const double x_minus = blend(lerp(r - 1), lerp(r + up - 1));
+    const double y_plus = blend(lerp(r + up), lerp(r + 2 * up));
+    const double y_minus = blend(lerp(r - up), lerp(r));
+    const double half_inv = 0.5 * inv_cell_;
+    const double gx = (x_plus - x_minus) * half_inv, gy = (y_plus - y_minus) * half_inv;
+    const double inv_norm = 1.0 / std::sqrt(gx * gx + gy * gy + 1);
+    *normal = Eigen::Vector3d(-gx * inv_norm, -gy * inv_norm, inv_norm);
+  } else {
+    *normal = this->normal(x_m, y_m);
+  }
+  const double tx = (x_m - tex_x0_) * inv_texel_, ty = (y_m - tex_y0_) * inv_texel_;
+  if (albedo_.data == nullptr || !(tx >= 0) || !(ty >= 0) || !(tx < albedo_.cols - 2) ||
+      !(ty < albedo_.rows - 2)) {
+    *albedo = this->albedo(x_m, y_m);
+    return;
+  }
+  const int j = int(tx), i = int(ty);
+  const float u = float(tx - j), v = float(ty - i);
+  const cv::Vec3b* r0 = albedo_.ptr<cv::Vec3b>(i) + j;
+  const cv::Vec3b* r1 = r0 + albedo_.cols;  // continuous: generate() creates it
+  for (int k = 0; k < 3; ++k)
+    (*albedo)[k] =
+        ((1 - v) * ((1 - u) * r0[0][k] + u * r0[1][k]) + v * ((1 - u) * r1[0][k] + u * r1[1][k])) *
+        (1.0f / 255.0f);
 }
 
 }  // namespace nadir::sim

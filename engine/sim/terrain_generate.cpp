@@ -323,6 +323,8 @@ void TerrainBuilder::texture(std::uint32_t seed) {
 Terrain Terrain::generate(const TerrainSpec& spec, std::uint32_t seed) {
   Terrain t;
   t.spec_ = spec;
+  t.inv_cell_ = 1.0 / spec.cell_m;
+  t.inv_texel_ = 1.0 / spec.texel_m;
   t.seed_ = seed;
   std::mt19937 rng(seed * 2654435761u + 17u);
   TerrainBuilder b{t, spec, rng};

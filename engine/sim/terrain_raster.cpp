@@ -153,42 +153,51 @@ bool project_row(const Terrain::Grid& g, const Pinhole& cam, const Eigen::Matrix
   return true;
 }
 
-// The ray's first contact with cell (j, i)'s patch, if before t[p]: the
-// algebra of Terrain::intersect_tile with the cell's interval [ta, tb] from
-// a slab test instead of the grid walk.
+// The ray's first contact with a cell's patch, if before t[p]: the algebra
+// of Terrain::intersect_tile with the cell's interval [ta, tb] from a slab
+// test instead of the grid walk. The band's arrays are held as restrict
+// pointers so they stay in registers across the stores to t.
 struct CellTest {
-  const Terrain::Grid& g;
-  const RayBand& rays;
-  const TerrainRasterScratch& s;
-  double inv_cell;
+  double ox, oy, oz, cell_m, inv_cell;
+  const double* __restrict dx, * __restrict dy, * __restrict dz;
+  const double* __restrict t_lo, * __restrict t_hi, * __restrict inv_dx, * __restrict inv_dy;
 
-  [[gnu::always_inline]] inline void operator()(int j, int i, int p, double* t) const {
-    const float* r0 = g.h + size_t(i) * g.nx + j;
-    const float* r1 = r0 + g.nx;
-    const double xa = g.x0_m + j * g.cell_m, ya = g.y0_m + i * g.cell_m;
-    const double ox = rays.origin.x(), oy = rays.origin.y(), oz = rays.origin.z();
-    const double dx = rays.dx[size_t(p)], dy = rays.dy[size_t(p)], dz = rays.dz[size_t(p)];
-    double ta = s.t_lo[size_t(p)], tb = std::min(s.t_hi[size_t(p)], t[p]);
-    if (const double ix = s.inv_dx[size_t(p)]; ix != 0) {
-      double t0 = (xa - ox) * ix, t1 = (xa + g.cell_m - ox) * ix;
+  CellTest(const RayBand& rays, const TerrainRasterScratch& s, double cell)
+      : ox(rays.origin.x()),
+        oy(rays.origin.y()),
+        oz(rays.origin.z()),
+        cell_m(cell),
+        inv_cell(1.0 / cell),
+        dx(rays.dx.data()),
+        dy(rays.dy.data()),
+        dz(rays.dz.data()),
+        t_lo(s.t_lo.data()),
+        t_hi(s.t_hi.data()),
+        inv_dx(s.inv_dx.data()),
+        inv_dy(s.inv_dy.data()) {}
+
+  [[gnu::always_inline]] inline void operator()(const Patch& c, int p, double* t) const {
+    double ta = t_lo[p], tb = std::min(t_hi[p], t[p]);
+    if (const double ix = inv_dx[p]; ix != 0) {
+      double t0 = (c.xa - ox) * ix, t1 = (c.xa + cell_m - ox) * ix;
       if (t0 > t1) std::swap(t0, t1);
       ta = std::max(ta, t0);
       tb = std::min(tb, t1);
-    } else if (ox < xa || ox > xa + g.cell_m) {
+    } else if (ox < c.xa || ox > c.xa + cell_m) {
       return;
     }
-    if (const double iy = s.inv_dy[size_t(p)]; iy != 0) {
-      double t0 = (ya - oy) * iy, t1 = (ya + g.cell_m - oy) * iy;
+    if (const double iy = inv_dy[p]; iy != 0) {
+      double t0 = (c.ya - oy) * iy, t1 = (c.ya + cell_m - oy) * iy;
       if (t0 > t1) std::swap(t0, t1);
       ta = std::max(ta, t0);
       tb = std::min(tb, t1);
-    } else if (oy < ya || oy > ya + g.cell_m) {
+    } else if (oy < c.ya || oy > c.ya + cell_m) {
       return;
     }
     if (!(tb > ta)) return;
-    const double o[3] = {ox, oy, oz}, d[3] = {dx, dy, dz};
+    const double o[3] = {ox, oy, oz}, d[3] = {dx[p], dy[p], dz[p]};
     double hit;
-    if (patch_hit(r0, r1, xa, ya, inv_cell, o, d, ta, tb, &hit)) t[p] = std::min(t[p], hit);
+    if (patch_hit(c, inv_cell, o, d, ta, tb, &hit)) t[p] = std::min(t[p], hit);
   }
 };
 
@@ -208,8 +217,8 @@ int ceil_px(double x, double lo, double hi) {
 // The pixels of the band inside a cell's projected corners: their convex
 // hull (grown by the margin) row by row when the four make a convex quad,
 // else the box around them.
-void test_cell(const CellTest& test, const double* u, const double* v, int j, int i, double* t) {
-  const RayBand& rays = test.rays;
+void test_cell(const CellTest& test, const RayBand& rays, const Terrain::Grid& g, int j, int i,
+               const double* u, const double* v, double* t) {
   const double u_lo = std::min({u[0], u[1], u[2], u[3]}), u_hi = std::max({u[0], u[1], u[2], u[3]});
   const double v_lo = std::min({v[0], v[1], v[2], v[3]}), v_hi = std::max({v[0], v[1], v[2], v[3]});
   const int last_row = rays.row0 + rays.rows - 1;
@@ -220,6 +229,8 @@ void test_cell(const CellTest& test, const double* u, const double* v, int j, in
   const int q0 = ceil_px(v_lo - kMarginPx, rays.row0, last_row);
   const int q1 = floor_px(v_hi + kMarginPx, rays.row0, last_row);
   if (c0 > c1 || q0 > q1) return;
+  const float* r0 = g.h + size_t(i) * g.nx + j;
+  const Patch cell(r0, r0 + g.nx, g.x0_m + j * g.cell_m, g.y0_m + i * g.cell_m);
   // Around the quad: corners (j, i), (j + 1, i), (j + 1, i + 1), (j, i + 1).
   const double px[4] = {u[0], u[1], u[3], u[2]}, py[4] = {v[0], v[1], v[3], v[2]};
   double ex[4], ey[4];
@@ -235,7 +246,7 @@ void test_cell(const CellTest& test, const double* u, const double* v, int j, in
   if (turns != 4 && turns != -4) {  // not a strictly convex quad: the box
     for (int row = q0; row <= q1; ++row) {
       const int base = (row - rays.row0) * rays.cols;
-      for (int col = c0; col <= c1; ++col) test(j, i, base + col, t);
+      for (int col = c0; col <= c1; ++col) test(cell, base + col, t);
     }
     return;
   }
@@ -246,7 +257,7 @@ void test_cell(const CellTest& test, const double* u, const double* v, int j, in
   for (int k = 0; k < 4; ++k) {
     a[k] = -sign * ey[k];
     inv_a[k] = a[k] != 0 ? 1.0 / a[k] : 0.0;
-    m[k] = kMarginPx * std::sqrt(ex[k] * ex[k] + ey[k] * ey[k]);
+    m[k] = kMarginPx * (std::abs(ex[k]) + std::abs(ey[k]));  // >= margin |e_k|
   }
   for (int row = q0; row <= q1; ++row) {
     double x_lo = c0, x_hi = c1;
@@ -264,7 +275,7 @@ void test_cell(const CellTest& test, const double* u, const double* v, int j, in
     if (x_lo > x_hi) continue;
     const int base = (row - rays.row0) * rays.cols;
     const int lo = ceil_px(x_lo, c0, c1), hi = floor_px(x_hi, c0, c1);
-    for (int col = lo; col <= hi; ++col) test(j, i, base + col, t);
+    for (int col = lo; col <= hi; ++col) test(cell, base + col, t);
   }
 }
 
@@ -286,7 +297,7 @@ bool raster_grid(const Terrain& terrain, const Pinhole& cam, const CameraPose& p
 
   const Eigen::Matrix3d cam_from_world = pose.world_from_camera.transpose();
   const Eigen::Vector3d& o = pose.position_m;
-  const CellTest test{g, rays, s, 1.0 / g.cell_m};
+  const CellTest test(rays, s, g.cell_m);
   // Sample row r is projected over the columns both cell rows r - 1 and r
   // use (u/v_prev: row i, u/v_cur: row i + 1, from column base_prev/cur).
   auto samples = [&](int r) {
@@ -317,7 +328,7 @@ bool raster_grid(const Terrain& terrain, const Pinhole& cam, const CameraPose& p
       const size_t a = size_t(j - prev.j0), b = size_t(j - cur.j0);
       const double u[4] = {s.u_prev[a], s.u_prev[a + 1], s.u_cur[b], s.u_cur[b + 1]};
       const double v[4] = {s.v_prev[a], s.v_prev[a + 1], s.v_cur[b], s.v_cur[b + 1]};
-      test_cell(test, u, v, j, i, t);
+      test_cell(test, rays, g, j, i, u, v, t);
     }
     std::swap(s.u_prev, s.u_cur);
     std::swap(s.v_prev, s.v_cur);
