@@ -146,11 +146,12 @@ void RasterView::robot_hits(RasterScratch& s) const {
 }
 
 // The surface point, normal and albedo of each pixel's hit, and its
-// Lambert factor before shadows.
+// Lambert factor before shadows; the terrain's as one batch.
 void RasterView::surfaces(RasterScratch& s) const {
   const RayBand& rays = s.rays;
   const Eigen::Vector3d& o = rays.origin;
   const Terrain* terrain = world_.terrain.get();
+  s.on_terrain.clear();
   for (size_t p = 0; p < size_t(rays.size()); ++p) {
     const HitKind kind = HitKind(s.kind[p]);
     if (kind == HitKind::kNone) continue;
@@ -158,14 +159,31 @@ void RasterView::surfaces(RasterScratch& s) const {
     const Eigen::Vector3d point = o + s.t_best[p] * d;
     s.point[p] = point;
     if (kind == HitKind::kTerrain) {
-      terrain->surface(point.x(), point.y(), &s.normal[p], &s.albedo[p]);
+      s.on_terrain.push_back(int(p));
     } else if (kind == HitKind::kCable) {
       const Cable& c = world_.cables[size_t(s.index[p])];
       s.normal[p] = c.normal_at(s.segment[p], point);
       s.albedo[p] = c.spec().albedo;
     }
-    s.lambert[p] = std::max(0.0, s.normal[p].dot(sun_));
   }
+  if (!s.on_terrain.empty()) {
+    Terrain::SurfaceBatch& b = s.surface;
+    b.resize(s.on_terrain.size());
+    for (size_t k = 0; k < s.on_terrain.size(); ++k) {
+      const Eigen::Vector3d& q = s.point[size_t(s.on_terrain[k])];
+      b.x_m[k] = q.x();
+      b.y_m[k] = q.y();
+    }
+    terrain->surfaces(b);
+    for (size_t k = 0; k < s.on_terrain.size(); ++k) {
+      const size_t p = size_t(s.on_terrain[k]);
+      s.normal[p] = Eigen::Vector3d(b.nx[k], b.ny[k], b.nz[k]);
+      s.albedo[p] = b.albedo[k];
+    }
+  }
+  for (size_t p = 0; p < size_t(rays.size()); ++p)
+    if (s.kind[p] != std::uint8_t(HitKind::kNone))
+      s.lambert[p] = std::max(0.0, s.normal[p].dot(sun_));
 }
 
 void RasterView::radiance_rows(int row0, int rows, RasterScratch& s, cv::Vec3f* out) const {

@@ -29,6 +29,8 @@ struct RasterScratch {
   std::vector<Eigen::Vector3d> point, normal;
   std::vector<Eigen::Vector3f> albedo;
   std::vector<double> lambert;
+  std::vector<int> on_terrain;  // pixels whose hit is the terrain's
+  Terrain::SurfaceBatch surface;
   std::vector<cv::Vec3f> radiance, sum;
 };
 

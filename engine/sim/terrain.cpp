@@ -66,6 +66,54 @@ Terrain::Grid Terrain::grid() const {
   return g;
 }
 
+void Terrain::SurfaceBatch::resize(size_t n) {
+  for (auto* v : {&x_m, &y_m, &nx, &ny, &nz}) v->resize(n);
+  albedo.resize(n);
+  border.resize(n);
+}
+
+void Terrain::surfaces(SurfaceBatch& b) const {
+  const size_t n = b.x_m.size();
+  // Pass 1: the height gradient where the normal's four samples are inside
+  // (surface()'s arithmetic), and the albedo.
+  for (size_t k = 0; k < n; ++k) {
+    const double x_m = b.x_m[k], y_m = b.y_m[k];
+    const double fx = (x_m - x0_) * inv_cell_, fy = (y_m - y0_) * inv_cell_;
+    b.border[k] = h_.empty() || !(fx >= 1 && fy >= 1 && fx < nx_ - 2 && fy < ny_ - 2);
+    double gx = 0, gy = 0;
+    if (!b.border[k]) {
+      const int j = int(fx), i = int(fy);
+      const double u = fx - j, v = fy - i;
+      const float* r = &h_[size_t(i) * nx_ + j];
+      const ptrdiff_t up = nx_;
+      auto lerp = [u](const float* q) { return (1 - u) * q[0] + u * q[1]; };
+      auto blend = [v](double lo, double hi) { return (1 - v) * lo + v * hi; };
+      const double half_inv = 0.5 * inv_cell_;
+      gx = (blend(lerp(r + 1), lerp(r + up + 1)) - blend(lerp(r - 1), lerp(r + up - 1))) * half_inv;
+      gy = (blend(lerp(r + up), lerp(r + 2 * up)) - blend(lerp(r - up), lerp(r))) * half_inv;
+    }
+    b.nx[k] = gx;
+    b.ny[k] = gy;
+    b.albedo[k] = surface_albedo(x_m, y_m);
+  }
+  // Pass 2: normalise (vectorised).
+  double* __restrict nx = b.nx.data(), * __restrict ny = b.ny.data(), * __restrict nz = b.nz.data();
+  for (size_t k = 0; k < n; ++k) {
+    const double inv_norm = 1.0 / std::sqrt(nx[k] * nx[k] + ny[k] * ny[k] + 1);
+    nx[k] = -nx[k] * inv_norm;
+    ny[k] = -ny[k] * inv_norm;
+    nz[k] = inv_norm;
+  }
+  // Pass 3: the few points near the grid's border, by normal()'s rules.
+  for (size_t k = 0; k < n; ++k)
+    if (b.border[k]) {
+      const Eigen::Vector3d nk = normal(b.x_m[k], b.y_m[k]);
+      nx[k] = nk.x();
+      ny[k] = nk.y();
+      nz[k] = nk.z();
+    }
+}
+
 Eigen::Vector3f Terrain::albedo_beyond(double x_m, double y_m) const {
   // Plain soil from hashed noise at a few scales.
   const float n = 0.5f * value_noise(x_m / 0.15, y_m / 0.15, seed_) +

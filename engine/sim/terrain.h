@@ -65,10 +65,18 @@ class Terrain {
   Eigen::Vector3d normal(double x_m, double y_m) const;
   // Linear RGB albedo in [0, 1] at a world point.
   Eigen::Vector3f albedo(double x_m, double y_m) const;
-  // normal() and albedo() together, as a renderer needs them per pixel: the
-  // same values to rounding (one cell lookup shared by the normal's four
-  // samples, reciprocals for divisions).
-  void surface(double x_m, double y_m, Eigen::Vector3d* normal, Eigen::Vector3f* albedo) const;
+  // normal() and albedo() of n points, as a renderer needs them per pixel:
+  // the same values to rounding (one cell lookup shared by the normal's four
+  // samples, reciprocals for divisions), in plain passes the compiler
+  // vectorises (the normals' square roots and divisions dominate one by one).
+  struct SurfaceBatch {
+    std::vector<double> x_m, y_m;         // in: the points
+    std::vector<double> nx, ny, nz;       // out: unit normals
+    std::vector<Eigen::Vector3f> albedo;  // out
+    std::vector<std::uint8_t> border;     // scratch
+    void resize(size_t n);
+  };
+  void surfaces(SurfaceBatch& b) const;
 
   // First intersection of the ray origin + t * dir (t in (0, t_max]) with the
   // surface; exact for the bilinear patches. Returns false on a miss.
@@ -96,7 +104,8 @@ class Terrain {
 
  private:
   friend struct TerrainBuilder;  // generate()'s phases (terrain_generate.cpp)
-  Eigen::Vector3f albedo_beyond(double x_m, double y_m) const;  // outside the texture
+  Eigen::Vector3f albedo_beyond(double x_m, double y_m) const;   // outside the texture
+  Eigen::Vector3f surface_albedo(double x_m, double y_m) const;  // albedo(), reciprocal
   bool intersect_grid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, double t1,
                       double* t_hit) const;
   bool intersect_tile(int tj, int ti, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0,
@@ -169,44 +178,21 @@ inline Eigen::Vector3f Terrain::albedo(double x_m, double y_m) const {
   return c;
 }
 
-inline void Terrain::surface(double x_m, double y_m, Eigen::Vector3d* normal,
-                             Eigen::Vector3f* albedo) const {
-  const double fx = (x_m - x0_) * inv_cell_, fy = (y_m - y0_) * inv_cell_;
-  // Strictly inside, so the samples one cell either side exist (elsewhere
-  // normal() decides, with its border rules).
-  if (!h_.empty() && fx >= 1 && fy >= 1 && fx < nx_ - 2 && fy < ny_ - 2) {
-    const int j = int(fx), i = int(fy);
-    const double u = fx - j, v = fy - i;
-    const float* r = &h_[size_t(i) * nx_ + j];  // sample (j, i)
-    const ptrdiff_t up = nx_;
-    // Along a row: the height at fraction u after sample k.
-    auto lerp = [u](const float* k) { return (1 - u) * k[0] + u * k[1]; };
-    auto blend = [v](double lo, double hi) { return (1 - v) * lo + v * hi; };
-    const double x_plus = blend(lerp(r + 1), lerp(r + up + 1));
-    const double x_minus = blend(lerp(r - 1), lerp(r + up - 1));
-    const double y_plus = blend(lerp(r + up), lerp(r + 2 * up));
-    const double y_minus = blend(lerp(r - up), lerp(r));
-    const double half_inv = 0.5 * inv_cell_;
-    const double gx = (x_plus - x_minus) * half_inv, gy = (y_plus - y_minus) * half_inv;
-    const double inv_norm = 1.0 / std::sqrt(gx * gx + gy * gy + 1);
-    *normal = Eigen::Vector3d(-gx * inv_norm, -gy * inv_norm, inv_norm);
-  } else {
-    *normal = this->normal(x_m, y_m);
-  }
+inline Eigen::Vector3f Terrain::surface_albedo(double x_m, double y_m) const {
   const double tx = (x_m - tex_x0_) * inv_texel_, ty = (y_m - tex_y0_) * inv_texel_;
   if (albedo_.data == nullptr || !(tx >= 0) || !(ty >= 0) || !(tx < albedo_.cols - 2) ||
-      !(ty < albedo_.rows - 2)) {
-    *albedo = this->albedo(x_m, y_m);
-    return;
-  }
+      !(ty < albedo_.rows - 2))
+    return albedo(x_m, y_m);
   const int j = int(tx), i = int(ty);
   const float u = float(tx - j), v = float(ty - i);
   const cv::Vec3b* r0 = albedo_.ptr<cv::Vec3b>(i) + j;
   const cv::Vec3b* r1 = r0 + albedo_.cols;  // continuous: generate() creates it
+  Eigen::Vector3f c;
   for (int k = 0; k < 3; ++k)
-    (*albedo)[k] =
+    c[k] =
         ((1 - v) * ((1 - u) * r0[0][k] + u * r0[1][k]) + v * ((1 - u) * r1[0][k] + u * r1[1][k])) *
         (1.0f / 255.0f);
+  return c;
 }
 
 }  // namespace nadir::sim

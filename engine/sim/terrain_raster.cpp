@@ -345,14 +345,25 @@ void RayBand::fill(const Pinhole& cam, const CameraPose& pose, int first_row, in
   cols = cam.width_px;
   origin = pose.position_m;
   for (auto* v : {&dx, &dy, &dz}) v->resize(size_t(size()));
-  for (int r = 0; r < rows; ++r)
+  // Pinhole::ray's column term once per column; the rest as one plain loop
+  // the compiler vectorises (the reference's rays to rounding).
+  col_x.resize(size_t(cols));
+  for (int c = 0; c < cols; ++c) col_x[size_t(c)] = (c - cam.cx_px) / cam.f_px;
+  const Eigen::Matrix3d& m = pose.world_from_camera;
+  for (int r = 0; r < rows; ++r) {
+    const double y = (row0 + r - cam.cy_px) / cam.f_px;
+    const double bx = m(0, 1) * y + m(0, 2), by = m(1, 1) * y + m(1, 2), bz = m(2, 1) * y + m(2, 2);
+    const size_t base = size_t(r) * cols;
+    double* __restrict ox = dx.data() + base, * __restrict oy = dy.data() + base, * __restrict oz = dz.data() + base;
+    const double* __restrict xs = col_x.data();
     for (int c = 0; c < cols; ++c) {
-      const Eigen::Vector3d d = (pose.world_from_camera * cam.ray(c, row0 + r)).normalized();
-      const size_t p = size_t(r) * cols + c;
-      dx[p] = d.x();
-      dy[p] = d.y();
-      dz[p] = d.z();
+      const double wx = m(0, 0) * xs[c] + bx, wy = m(1, 0) * xs[c] + by, wz = m(2, 0) * xs[c] + bz;
+      const double inv = 1.0 / std::sqrt(wx * wx + wy * wy + wz * wz);
+      ox[c] = wx * inv;
+      oy[c] = wy * inv;
+      oz[c] = wz * inv;
     }
+  }
 }
 
 void terrain_hits(const Terrain& terrain, const Pinhole& cam, const CameraPose& pose,

@@ -22,8 +22,9 @@ struct RayBand {
   int row0 = 0, rows = 0, cols = 0;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::vector<double> dx, dy, dz;
-  // Fills the rays of rows [row0, row0 + rows) exactly as the reference ray
-  // caster computes them.
+  std::vector<double> col_x;  // scratch: camera-frame x per column
+  // Fills the rays of rows [row0, row0 + rows) as the reference ray caster
+  // computes them (to rounding).
   void fill(const Pinhole& camera, const CameraPose& pose, int first_row, int row_count);
   int size() const { return rows * cols; }
 };
