@@ -14,6 +14,7 @@ std::vector<std::string> site_blockers(const MissionModel& m) {
     blockers.push_back("no site chosen");
   else if (!m.site.inside_largest_region)
     blockers.push_back("the chosen cell is outside the largest traversable region");
+  if (!link_usable(m.vehicle)) blockers.push_back("vehicle: " + link_unusable_reason(m.vehicle));
   for (const Alarm* a : m.alarms.unacknowledged())
     if (a->blocks_progress) blockers.push_back("unacknowledged: " + a->text);
   return blockers;

@@ -4,6 +4,7 @@
 // takes only as long as its rendering and analysis.
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,11 +13,13 @@
 #include "app/cli/analysis_io.h"
 #include "app/cli/archive_path.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/flag_checks.h"
 #include "app/cli/mission_summary.h"
 #include "db/archive_reader.h"
-#include "db/replay_timeline.h"
+#include "db/mission_loader.h"
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
+#include "mission/sim/linked_sim.h"
 #include "mission/sim/sim_devices.h"
 #include "mission/sim/sim_mission_info.h"
 #include "mission/step_guidance.h"
@@ -35,18 +38,28 @@ struct MissionOptions {
   double max_time_s = 900;
   std::int64_t resume_id = 0;  // continue this mission after a crash
   std::int64_t close_id = 0;   // end this mission as "interrupted"
+  std::string vehicle;         // a MAVLink vehicle (udp://...) instead of the in-process one
+  double link_wait_s = 30;
+  // With a vehicle behind a link, the mission clock follows the vehicle's:
+  // how far it moved this tick (the default: a fixed tick, as fast as it goes).
+  std::function<double(double tick_s)> tick_dt;
   CLI::Option* operator_option = nullptr;
 };
 
 constexpr double kTickS = 0.1;
 
 void print_event(const MissionEvent& e) {
-  const char* tag = e.kind == EventKind::Alarm         ? "ALARM "
-                    : e.kind == EventKind::Acknowledge ? "ack   "
-                    : e.kind == EventKind::Override    ? "OVERRIDE "
-                    : e.kind == EventKind::Decision    ? "op    "
-                                                       : "      ";
-  std::fprintf(stderr, "[%7.1f s] %-10s %s%s\n", e.t_s, e.state.c_str(), tag, e.text.c_str());
+  if (e.text.empty()) return;  // bookkeeping (capture started, ...): the next line says it
+  // A vehicle link prints its own events as they happen ("[link 12.3 s] ...").
+  if (std::holds_alternative<ev::LinkReport>(e.what)) return;
+  const EventKind kind = event_category(e.what);
+  const char* tag = kind == EventKind::Alarm         ? "ALARM "
+                    : kind == EventKind::Acknowledge ? "ack   "
+                    : kind == EventKind::Override    ? "OVERRIDE "
+                    : kind == EventKind::Decision    ? "op    "
+                                                     : "      ";
+  std::fprintf(stderr, "[%7.1f s] %-10s %s%s\n", e.t_s, mission_state_name(e.state), tag,
+               e.text.c_str());
 }
 
 void print_guidance(const MissionModel& m) {
@@ -98,10 +111,14 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
 
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive);
+int run_linked_mission(const MissionOptions& o);
 int resume_mission(const MissionOptions& o);
 int close_interrupted(const MissionOptions& o);
 
 int run_mission(const MissionOptions& o) {
+  if (Status s = check_archive_to_write(o.db.empty() ? default_archive_path() : o.db); !s)
+    return fail_bad_input(s.error().message);
+  if (Status s = check_output_paths({o.json_out}); !s) return fail_bad_input(s.error().message);
   if (o.resume_id != 0 && o.close_id != 0)
     return fail_bad_input("mission: --resume and --close-interrupted exclude each other");
   if (o.close_id != 0) return close_interrupted(o);
@@ -109,6 +126,7 @@ int run_mission(const MissionOptions& o) {
     return fail_bad_input(
         "mission: only simulated missions run headless; pass --sim "
         "(real devices are driven from the console: nadir --help)");
+  if (!o.vehicle.empty()) return run_linked_mission(o);
   if (o.resume_id != 0) return resume_mission(o);
   auto sim = SimDevices::create({o.scene, o.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
@@ -155,7 +173,7 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
           g.primary_enabled || !mission.model().alarms.unacknowledged().empty();
       if (operator_turn && !ask_operator(mission, sim)) mission.abort("operator input closed");
     }
-    clock.advance(kTickS);
+    clock.advance(o.tick_dt ? o.tick_dt(kTickS) : kTickS);
     mission.update();
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
@@ -168,12 +186,44 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
   return mission.model().state == MissionState::Done ? kExitOk : kExitInternal;
 }
 
+// The simulated cameras here, the vehicle behind a MAVLink link (sim-vehicle),
+// the mission on the vehicle's clock.
+int run_linked_mission(const MissionOptions& o) {
+  if (o.resume_id != 0)
+    return fail_bad_input("mission: --resume with --vehicle is not supported yet");
+  mavlink::MavlinkLinkOptions link_options;
+  const double opened_s = mavlink::MavlinkVehicleLink::now_s();
+  link_options.on_event = [opened_s](const VehicleLinkEvent& e) {
+    std::fprintf(stderr, "%s\n", link_event_line(e, opened_s).c_str());
+  };
+  std::fprintf(stderr, "Waiting for the vehicle on %s ...\n", o.vehicle.c_str());
+  auto linked = open_linked_sim(o.vehicle, {o.scene, o.seed, false}, link_options, o.link_wait_s);
+  if (!linked) return fail_bad_input(linked.error().message);
+  const std::string archive = o.db.empty() ? default_archive_path() : o.db;
+  if (Status s = ensure_parent_directory(archive); !s) return fail_bad_input(s.error().message);
+  auto store = SqliteMissionStore::open(archive);
+  if (!store) return fail_bad_input(store.error().message);
+  ManualClock clock;
+  MissionConfig config;
+  config.operator_name = o.operator_name;
+  if (o.automatic) config.control_period_s = 0.5;
+  Mission mission(linked->devices->devices(), **store, clock, config, /*synchronous_work=*/true);
+  const MissionInfo info =
+      sim_mission_info("sim-vehicle", o.scene, o.seed, config, *linked->devices);
+  if (Status s = mission.open(info); !s) return fail_bad_input(s.error().message);
+  LinkedMissionClock vehicle_clock(*linked->link);
+  MissionOptions linked_options = o;
+  linked_options.tick_dt = [&vehicle_clock](double tick_s) {
+    return vehicle_clock.next_dt_s(tick_s);
+  };
+  return drive_mission(mission, *linked->devices, clock, **store, linked_options, archive);
+}
+
 // A mission the archive still has as in progress, or why it cannot continue.
-Expected<ArchivedMission> load_open_mission(const std::string& archive, std::int64_t id,
-                                            bool with_blobs) {
+Expected<RecordedMission> load_open_mission(const std::string& archive, std::int64_t id) {
   auto reader = ArchiveReader::open(archive);
   if (!reader) return reader.error();
-  auto mission = reader->load_mission(id, with_blobs);
+  auto mission = load_recorded_mission(*reader, id);
   if (!mission) return mission.error();
   if (mission->outcome != "in progress")
     return Error{"mission " + std::to_string(id) + " in " + archive + " has already ended (" +
@@ -181,19 +231,13 @@ Expected<ArchivedMission> load_open_mission(const std::string& archive, std::int
   return mission;
 }
 
-MissionConfig config_of(const ArchivedMission& m, const MissionOptions& o) {
+MissionConfig config_of(const MissionModel& m, const MissionOptions& o) {
   MissionConfig config;
   config.operator_name =
-      o.operator_option && o.operator_option->count() > 0 ? o.operator_name : m.info.operator_name;
+      o.operator_option && o.operator_option->count() > 0 ? o.operator_name : m.operator_name;
   if (o.automatic) config.control_period_s = 0.5;  // as the original run
-  const auto json = nlohmann::json::parse(m.info.config_json, nullptr, false);
-  if (json.is_object()) {
-    if (json.contains("analysis"))
-      if (auto params = analysis_params_from_json(json["analysis"], "mission config"))
-        config.analysis = *params;
-    if (json.contains("rotation_deg") && json["rotation_deg"].is_number())
-      config.rotation_deg = json["rotation_deg"].get<double>();
-  }
+  config.analysis = m.analysis_params;
+  config.rotation_deg = m.rotation_deg;
   return config;
 }
 
@@ -216,15 +260,12 @@ void restore_vehicle_yaw(SimDevices& sim, const MissionModel& m, const MissionCo
 
 int resume_mission(const MissionOptions& o) {
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
-  auto recorded = load_open_mission(archive, o.resume_id, /*with_blobs=*/true);
+  auto recorded = load_open_mission(archive, o.resume_id);
   if (!recorded) return fail_bad_input(recorded.error().message);
-  const MissionConfig config = config_of(*recorded, o);
-  const std::string scene = recorded->info.scene;
-  const std::uint64_t seed = recorded->info.seed;
-  const ReplayTimeline timeline(std::move(recorded).value());
-  MissionModel restored = timeline.model_at(timeline.duration_s());
-  for (const std::string& d : timeline.discrepancies())
-    std::fprintf(stderr, "nadir-cli: resume: %s\n", d.c_str());
+  for (const std::string& problem : recorded->problems)
+    std::fprintf(stderr, "nadir-cli: resume: %s\n", problem.c_str());
+  const MissionModel restored = final_model(*recorded);
+  const MissionConfig config = config_of(restored, o);
 
   auto store = SqliteMissionStore::open(archive);
   if (!store) return fail_bad_input(store.error().message);
@@ -238,41 +279,39 @@ int resume_mission(const MissionOptions& o) {
     return restored.state == MissionState::Done ? kExitOk : kExitInternal;
   }
 
-  auto sim = SimDevices::create({scene, seed, false});
+  auto sim = SimDevices::create({recorded->info.scene, recorded->info.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
   restore_vehicle_yaw(**sim, restored, config);
   ManualClock clock;
   Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
   std::fprintf(stderr, "Resuming mission %lld in %s at %.1f s\n", (long long)o.resume_id,
                mission_state_name(restored.state), restored.t_s);
-  if (Status s = mission.resume(o.resume_id, std::move(restored)); !s)
-    return fail_bad_input(s.error().message);
+  if (Status s = mission.resume(*recorded); !s) return fail_bad_input(s.error().message);
   return drive_mission(mission, **sim, clock, **store, o, archive);
 }
 
 // An explicit operator decision: the mission will not be continued.
 int close_interrupted(const MissionOptions& o) {
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
-  auto recorded = load_open_mission(archive, o.close_id, /*with_blobs=*/false);
+  auto recorded = load_open_mission(archive, o.close_id);
   if (!recorded) return fail_bad_input(recorded.error().message);
-  const ReplayTimeline timeline(*recorded);
+  const MissionModel last = final_model(*recorded);
   auto store = SqliteMissionStore::open(archive);
   if (!store) return fail_bad_input(store.error().message);
   const std::string who = o.operator_option && o.operator_option->count() > 0
                               ? o.operator_name
                               : recorded->info.operator_name;
   MissionEvent e;
-  e.t_s = timeline.duration_s();
+  e.t_s = last.t_s;
   e.wall_time_utc = wall_time_utc_now();
-  e.kind = EventKind::Decision;
-  e.state = recorded->last_state.empty() ? "Idle" : recorded->last_state;
+  e.state = last.state;
   e.text = who + " closed the interrupted mission without resuming it";
-  e.data_json = nlohmann::json{{"outcome", "interrupted"}, {"by", who}}.dump();
-  (*store)->record_event(o.close_id, e);
+  e.what = ev::OperatorDecision{ev::Decision::CloseInterrupted, ""};
+  (*store)->record_event(o.close_id, encode_event(e));
   if (Status s = (*store)->end_mission(o.close_id, "interrupted", e.wall_time_utc); !s)
     return fail_bad_input(s.error().message);
   std::fprintf(stderr, "Mission %lld closed as interrupted (last state %s)\n",
-               (long long)o.close_id, e.state.c_str());
+               (long long)o.close_id, mission_state_name(e.state));
   return kExitOk;
 }
 
@@ -283,19 +322,32 @@ const RegisterCommand kMission{
       sub.add_flag("--sim", o->sim, "use the built-in simulator (required headless)");
       sub.add_option("--scene", o->scene, "scene name in assets/scenes or a JSON file")
           ->capture_default_str();
-      sub.add_option("--seed", o->seed, "simulator seed")->capture_default_str();
+      sub.add_option("--seed", o->seed, "simulator seed")
+          ->capture_default_str()
+          ->check(unsigned_up_to(UINT64_MAX));
       sub.add_option("--db", o->db, "mission archive (default: " + default_archive_path() + ")");
       sub.add_flag("--auto", o->automatic, "a scripted operator plays the mission");
       o->operator_option =
           sub.add_option("--operator", o->operator_name, "operator name")->capture_default_str();
       sub.add_option("--json", o->json_out, "write the summary as JSON to a file, or - for stdout");
       sub.add_option("--max-time-s", o->max_time_s, "abort after this much mission time")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(positive_up_to(86400));
       sub.add_option("--resume", o->resume_id,
                      "continue mission ID of --db, recorded as in progress (after a crash), "
-                     "from its last state");
+                     "from its last state")
+          ->check(integer_in(1, INT64_MAX));
       sub.add_option("--close-interrupted", o->close_id,
-                     "end mission ID of --db, recorded as in progress, as \"interrupted\"");
+                     "end mission ID of --db, recorded as in progress, as \"interrupted\"")
+          ->check(integer_in(1, INT64_MAX));
+      sub.add_option("--vehicle", o->vehicle,
+                     "fly a MAVLink 2 vehicle over UDP instead of the in-process one: "
+                     "udp://HOST:PORT listens there (as QGroundControl on 14550); with --sim the "
+                     "simulator's cameras render from the pose it reports (nadir-cli sim-vehicle)");
+      sub.add_option("--link-wait-s", o->link_wait_s,
+                     "with --vehicle: how long to wait for the vehicle's first heartbeat")
+          ->capture_default_str()
+          ->check(finite_in(0, 3600));
       return [o] { return run_mission(*o); };
     }};
 

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "mission/camera/camera_track_source.h"
 #include "mission/clock.h"
 #include "mission/mission.h"
+#include "mission/sim/linked_sim.h"
 #include "mission/sim/sim_devices.h"
 #include "mission/sim/sim_mission_info.h"
 #include "ui/console.h"
@@ -32,11 +34,16 @@ namespace {
 // on worker threads and need the CPU more than a faster screen does.
 constexpr double kFrameRateCap = 60;
 
+// GLFW's own complaint ("X11: Failed to open display :99"), kept for the one
+// line no_display prints: a callback that printed it would make two lines.
+std::string g_glfw_error;
+
 int no_display(const char* why) {
+  const std::string detail = g_glfw_error.empty() ? "" : ": " + g_glfw_error;
   std::fprintf(stderr,
-               "nadir: no display available (%s). Run the mission headless with: "
+               "nadir: no display available (%s%s). Run the mission headless with: "
                "nadir-cli mission --sim --auto\n",
-               why);
+               why, detail.c_str());
   return 2;
 }
 
@@ -48,7 +55,8 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
 }
 
 void glfw_error(int code, const char* text) {
-  std::fprintf(stderr, "nadir: GLFW %d: %s\n", code, text);
+  if (g_glfw_error.empty())
+    g_glfw_error = "GLFW " + std::to_string(code) + ": " + (text ? text : "");
 }
 
 // The window with its ImGui context; torn down in reverse order.
@@ -149,15 +157,42 @@ int run_supervisor(const nadir::ui::ConsoleOptions& options) {
   return 0;
 }
 
+// The simulated devices, or with --vehicle the MAVLink link (kept in `link`)
+// and the simulator's cameras posed from it. Never waits for the vehicle:
+// the vehicle panel shows the link coming up (or not).
+nadir::Expected<std::unique_ptr<nadir::SimDevices>> open_devices(
+    const nadir::ui::ConsoleOptions& options,
+    std::unique_ptr<nadir::mavlink::MavlinkVehicleLink>& link) {
+  using namespace nadir;
+  const SimDevicesOptions scene{options.scene, options.seed, false};
+  if (options.vehicle.empty()) return SimDevices::create(scene);
+  mavlink::MavlinkLinkOptions link_options;
+  const double opened_s = mavlink::MavlinkVehicleLink::now_s();
+  link_options.on_event = [opened_s](const VehicleLinkEvent& e) {
+    std::fprintf(stderr, "nadir: %s\n", link_event_line(e, opened_s).c_str());
+  };
+  auto linked = open_linked_sim(options.vehicle, scene, link_options, /*wait_s=*/0);
+  if (!linked) return linked.error();
+  link = std::move(linked->link);
+  return std::move(linked->devices);
+}
+
 int run_operator(const nadir::ui::ConsoleOptions& options) {
   using namespace nadir;
-  // Devices and archive before the window: their errors are plain messages.
-  auto sim = SimDevices::create({options.scene, options.seed, false});
+  // The devices (the scene, or the vehicle link: it never waits), then the
+  // window, then the archive: without a display nothing is created on disk.
+  std::unique_ptr<mavlink::MavlinkVehicleLink> link;  // outlives the devices that use it
+  auto sim = open_devices(options, link);
   if (!sim) {
-    std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(),
-                 sim.error().message.c_str());
+    if (options.vehicle.empty())
+      std::fprintf(stderr, "nadir: scene %s: %s\n", options.scene.c_str(),
+                   sim.error().message.c_str());
+    else
+      std::fprintf(stderr, "nadir: %s\n", sim.error().message.c_str());
     return 2;
   }
+  auto window = Window::open(options.width, options.height);
+  if (!window) return no_display("no OpenGL 3.3 window could be created");
   const std::string archive =
       options.db_path.empty()
           ? ui::default_archive_path(std::getenv("XDG_DATA_HOME"), std::getenv("HOME"))
@@ -170,8 +205,6 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
     std::fprintf(stderr, "nadir: %s\n", store.error().message.c_str());
     return 2;
   }
-  auto window = Window::open(options.width, options.height);
-  if (!window) return no_display("no OpenGL 3.3 window could be created");
 
   SteadyClock clock;
   MissionConfig config;
