@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "engine/sim/terrain.h"
 
@@ -103,6 +104,35 @@ TEST(Terrain, TexturedEverywhere) {
     const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
     EXPECT_GT(sd, 0.02) << p.transpose();
   }
+}
+
+// The renderer's batch of normals and albedos against the one-point
+// queries, over the grid, its border band and beyond it (where normal()'s
+// and albedo()'s own rules apply): equal to rounding.
+TEST(Terrain, SurfaceBatchMatchesPointQueries) {
+  const Terrain& t = terrain();
+  Terrain::SurfaceBatch b;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coord(-2.2, 2.2);  // the grid is [-2, 2]^2
+  for (int k = 0; k < 20000; ++k) {
+    b.x_m.push_back(coord(rng));
+    b.y_m.push_back(coord(rng));
+  }
+  b.x_m.push_back(-2.0);  // on the grid's corner and edge samples
+  b.y_m.push_back(-2.0);
+  b.x_m.push_back(2.0 - 1e-9);
+  b.y_m.push_back(0.5);
+  b.resize(b.x_m.size());
+  t.surfaces(b);
+  double normal_error = 0, albedo_error = 0;
+  for (size_t k = 0; k < b.x_m.size(); ++k) {
+    const Eigen::Vector3d n = t.normal(b.x_m[k], b.y_m[k]);
+    normal_error = std::max(normal_error, (n - Eigen::Vector3d(b.nx[k], b.ny[k], b.nz[k])).norm());
+    albedo_error = std::max(
+        albedo_error, double((t.albedo(b.x_m[k], b.y_m[k]) - b.albedo[k]).cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LT(normal_error, 1e-12);
+  EXPECT_LT(albedo_error, 1e-5);  // float texture weights, reciprocal texel size
 }
 
 }  // namespace
