@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libapriltag-dev libsqlite3-dev sqlite3 libglfw3-dev libimgui-dev libv4l-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libssl-dev
   xvfb xauth xdotool libgl1-mesa-dri imagemagick
+  opencv-doc
 )
 JOBS=$(nproc)
 
