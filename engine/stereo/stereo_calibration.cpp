@@ -106,6 +106,14 @@ StereoCalibration make_ideal_stereo_rig(int width_px, int height_px, double hfov
   return calib;
 }
 
+StereoCalibration make_rectified_stereo_rig(cv::Size size, double f_px, double baseline_m,
+                                            double cx_px, double cy_px) {
+  StereoCalibration calib = make_ideal_stereo_rig(size.width, size.height, 60, baseline_m);
+  calib.K1 = (cv::Mat_<double>(3, 3) << f_px, 0, cx_px, 0, f_px, cy_px, 0, 0, 1);
+  calib.K2 = calib.K1.clone();
+  return calib;
+}
+
 Status validate_stereo_calibration(const StereoCalibration& calib, const std::string& where) {
   const int w = calib.image_size.width, h = calib.image_size.height;
   if (w <= 0 || h <= 0 || w > kMaxImageSidePx || h > kMaxImageSidePx)

@@ -31,6 +31,12 @@ struct StereoCalibration {
 StereoCalibration make_ideal_stereo_rig(int width_px, int height_px, double hfov_deg,
                                         double baseline_m);
 
+// A rig whose images come already rectified (e.g. a public stereo data set):
+// both cameras K = [f 0 cx; 0 f cy], no distortion, the right one at
+// +baseline along x. Rectifying with it changes no pixel.
+StereoCalibration make_rectified_stereo_rig(cv::Size size, double f_px, double baseline_m,
+                                            double cx_px, double cy_px);
+
 // Reads an OpenCV YAML (or XML/JSON) calibration file and checks it: every
 // key present, matrices of the right sizes with finite values, positive
 // focal lengths, R a rotation, a non-zero baseline, a sensible image size.

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/common/stopwatch.h"
+#include "engine/stereo/disparity_matcher.h"
 
 namespace nadir {
 namespace {
@@ -38,31 +39,24 @@ Status check_image(const cv::Mat& image, const char* what, const cv::Size& expec
   return Ok{};
 }
 
-cv::Ptr<cv::StereoMatcher> make_matcher(const StereoParams& p) {
-  const int block = effective_block_size(p);
-  if (p.algorithm == StereoAlgorithm::BM) {
-    cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(p.num_disparities, block);
-    bm->setMinDisparity(p.min_disparity_px);
-    bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
-    bm->setPreFilterCap(31);
-    bm->setTextureThreshold(p.texture_threshold);
-    bm->setUniquenessRatio(p.uniqueness_ratio);
-    bm->setDisp12MaxDiff(p.lr_max_diff_px);
-    // Speckles are filtered by the pipeline itself, with the same units for
-    // both matchers (OpenCV's BM and SGBM disagree on speckleRange's scale).
-    bm->setSpeckleWindowSize(0);
-    bm->setSpeckleRange(0);
-    return bm;
-  }
-  // P1/P2: the usual smoothness penalties for a grey image (8 and 32 times
-  // the window area). They regularise disparity across pixels but do not
-  // fill holes: pixels that fail the uniqueness or left-right checks stay
-  // unmatched.
-  const int area = block * block;
-  return cv::StereoSGBM::create(p.min_disparity_px, p.num_disparities, block, 8 * area, 32 * area,
-                                p.lr_max_diff_px, /*preFilterCap=*/63, p.uniqueness_ratio,
-                                /*speckleWindowSize=*/0, /*speckleRange=*/0,
-                                cv::StereoSGBM::MODE_SGBM);
+// Two identical distortion-free pinholes side by side along x: the images
+// are already rectified, and resampling them would only blur them.
+bool is_rectified_rig(const StereoCalibration& c) {
+  const cv::Mat I = cv::Mat::eye(3, 3, CV_64F);
+  return cv::countNonZero(c.D1) == 0 && cv::countNonZero(c.D2) == 0 &&
+         cv::norm(c.R, I, cv::NORM_INF) == 0 && cv::norm(c.K1, c.K2, cv::NORM_INF) == 0 &&
+         c.T.at<double>(1) == 0 && c.T.at<double>(2) == 0 && c.T.at<double>(0) < 0;
+}
+
+// P1 and Q as cv::stereoRectify(CALIB_ZERO_DISPARITY) gives them for a rig
+// that needs no rectification, but keeping the principal point where it is
+// (stereoRectify would move an off-centre one to the centre, shifting the image).
+void rectified_rig_projection(const StereoCalibration& c, cv::Mat& P1, cv::Mat& Q) {
+  const double f = c.K1.at<double>(0, 0), cx = c.K1.at<double>(0, 2), cy = c.K1.at<double>(1, 2);
+  const double baseline = -c.T.at<double>(0);
+  P1 = cv::Mat::zeros(3, 4, CV_64F);
+  c.K1.copyTo(P1.colRange(0, 3));
+  Q = (cv::Mat_<double>(4, 4) << 1, 0, 0, -cx, 0, 1, 0, -cy, 0, 0, 0, f, 0, 0, 1.0 / baseline, 0);
 }
 
 }  // namespace
@@ -120,11 +114,12 @@ struct StereoPipeline::Impl {
   StereoParams params;
   cv::Size size;
   Status status = Ok{};
+  bool identity_rectification = false;  // an already rectified rig: no remap
   cv::Mat map1_left, map2_left, map1_right, map2_right;
   cv::Mat P1, Q;
   // OpenCV matchers keep scratch buffers, so one call at a time.
   mutable std::mutex matcher_mutex;
-  cv::Ptr<cv::StereoMatcher> matcher;
+  std::unique_ptr<DisparityMatcher> matcher;
 };
 
 StereoPipeline::StereoPipeline(const StereoCalibration& calib, const StereoParams& params)
@@ -141,6 +136,12 @@ StereoPipeline::StereoPipeline(const StereoCalibration& calib, const StereoParam
     return;
   }
   try {
+    m.matcher = std::make_unique<DisparityMatcher>(params, calib.image_size);
+    if (is_rectified_rig(calib)) {
+      m.identity_rectification = true;
+      rectified_rig_projection(calib, m.P1, m.Q);
+      return;
+    }
     cv::Mat R1, R2, P2;
     // ZERO_DISPARITY: both rectified cameras share the principal point, so
     // disparity 0 is at infinity and d = f*B/Z.
@@ -159,7 +160,6 @@ StereoPipeline::StereoPipeline(const StereoCalibration& calib, const StereoParam
                                 m.map1_left, m.map2_left);
     cv::initUndistortRectifyMap(calib.K2, calib.D2, R2, P2, calib.image_size, CV_16SC2,
                                 m.map1_right, m.map2_right);
-    m.matcher = make_matcher(params);
   } catch (const cv::Exception& e) {
     m.status = Error{"calibration: cannot rectify: " + e.err};
   }
@@ -178,7 +178,10 @@ Status StereoPipeline::rectify(const cv::Mat& left, const cv::Mat& right, cv::Ma
   if (Status s = check_image(left, "left image", m.size); !s) return s;
   if (Status s = check_image(right, "right image", m.size); !s) return s;
   try {
-    cv::remap(left, left_rect, m.map1_left, m.map2_left, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    if (m.identity_rectification)
+      left_rect = left;
+    else
+      cv::remap(left, left_rect, m.map1_left, m.map2_left, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
     if (left_rect.channels() == 3)
       cv::cvtColor(left_rect, left_grey_rect, cv::COLOR_BGR2GRAY);
     else
@@ -190,8 +193,11 @@ Status StereoPipeline::rectify(const cv::Mat& left, const cv::Mat& right, cv::Ma
       cv::cvtColor(right, right_grey, cv::COLOR_BGR2GRAY);
     else
       right_grey = right;
-    cv::remap(right_grey, right_grey_rect, m.map1_right, m.map2_right, cv::INTER_LINEAR,
-              cv::BORDER_CONSTANT);
+    if (m.identity_rectification)
+      right_grey_rect = right_grey;
+    else
+      cv::remap(right_grey, right_grey_rect, m.map1_right, m.map2_right, cv::INTER_LINEAR,
+                cv::BORDER_CONSTANT);
   } catch (const cv::Exception& e) {
     return Error{"stereo rectification failed: " + e.err};
   }

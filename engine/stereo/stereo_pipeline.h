@@ -16,6 +16,14 @@ enum class StereoAlgorithm {
   BM,    // SAD block matching, as the thesis' Point Grey software did: fast, sparser
 };
 
+// How many directions SGBM aggregates its matching cost along (OpenCV's modes).
+enum class SgbmMode {
+  FivePaths,   // MODE_SGBM: 5 directions in one pass
+  ThreeWay,    // MODE_SGBM_3WAY: 3 directions, a faster implementation, runs on all threads
+  EightPaths,  // MODE_HH: all 8 directions, two passes, much more memory
+  FourPaths,   // MODE_HH4: 4 directions
+};
+
 // Matcher and filter settings. Disparities are in pixels of the rectified
 // images; depth Z = f_px * baseline_m / disparity_px.
 struct StereoParams {
@@ -38,6 +46,19 @@ struct StereoParams {
   // turns ambiguous matches (repetitive texture, a cable along the rows) into
   // holes instead of guesses.
   int uniqueness_ratio = 10;
+  // SGBM only: aggregation directions, and the smoothness penalties per
+  // pixel of the matching window (P1 = p1_per_pixel * block^2 for a 1 px
+  // disparity change between neighbours, P2 for larger jumps). Larger P2:
+  // flatter surfaces, fewer blunders on repetitive texture, rounder edges.
+  SgbmMode sgbm_mode = SgbmMode::FivePaths;
+  int p1_per_pixel = 8;
+  int p2_per_pixel = 32;
+  // The matchers leave the leftmost min + num columns without a match (their
+  // partner could lie left of the right image). With this on, those columns
+  // are matched again in strips whose search reaches only as far as each
+  // strip's partner pixels exist, so everything in the band that both cameras
+  // see within the depth range gets its chance (see disparity_matcher.h).
+  bool recover_left_band = false;
   // BM only: windows whose summed prefiltered texture is below this are
   // left unmatched. Higher: fewer points on bland surfaces.
   int texture_threshold = 10;

@@ -1,0 +1,119 @@
+// Parsing of matcher settings specs for experiment-stereo and stereo-eval.
+#include "app/cli/stereo_settings.h"
+
+#include <sstream>
+
+namespace nadir::cli {
+namespace {
+
+const char* mode_name(SgbmMode m) {
+  switch (m) {
+    case SgbmMode::ThreeWay:
+      return "3way";
+    case SgbmMode::EightPaths:
+      return "8path";
+    case SgbmMode::FourPaths:
+      return "4path";
+    case SgbmMode::FivePaths:
+      break;
+  }
+  return "5path";
+}
+
+std::string spec_of(const StereoParams& p) {
+  std::ostringstream s;
+  s << "alg=" << (p.algorithm == StereoAlgorithm::BM ? "bm" : "sgbm")
+    << ";mode=" << mode_name(p.sgbm_mode) << ";band=" << int(p.recover_left_band)
+    << ";block=" << p.block_size << ";p1=" << p.p1_per_pixel << ";p2=" << p.p2_per_pixel
+    << ";uniq=" << p.uniqueness_ratio << ";speckle=" << p.speckle_window_size
+    << ";speckle_range=" << p.speckle_range << ";lr=" << p.lr_max_diff_px;
+  return s.str();
+}
+
+Status apply(StereoParams& p, const std::string& key, const std::string& value) {
+  if (key == "alg") {
+    if (value != "sgbm" && value != "bm") return Error{"alg must be sgbm or bm"};
+    p.algorithm = value == "bm" ? StereoAlgorithm::BM : StereoAlgorithm::SGBM;
+    return Ok{};
+  }
+  if (key == "mode") {
+    if (value == "5path")
+      p.sgbm_mode = SgbmMode::FivePaths;
+    else if (value == "3way")
+      p.sgbm_mode = SgbmMode::ThreeWay;
+    else if (value == "8path")
+      p.sgbm_mode = SgbmMode::EightPaths;
+    else if (value == "4path")
+      p.sgbm_mode = SgbmMode::FourPaths;
+    else
+      return Error{"mode must be 5path, 3way, 8path or 4path"};
+    return Ok{};
+  }
+  int v = 0;
+  std::size_t used = 0;
+  try {
+    v = std::stoi(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size()) return Error{key + "=" + value + ": not an integer"};
+  if (key == "band")
+    p.recover_left_band = v != 0;
+  else if (key == "block")
+    p.block_size = v;
+  else if (key == "p1")
+    p.p1_per_pixel = v;
+  else if (key == "p2")
+    p.p2_per_pixel = v;
+  else if (key == "uniq")
+    p.uniqueness_ratio = v;
+  else if (key == "speckle")
+    p.speckle_window_size = v;
+  else if (key == "speckle_range")
+    p.speckle_range = v;
+  else if (key == "lr")
+    p.lr_max_diff_px = v;
+  else
+    return Error{"unknown setting '" + key + "'"};
+  return Ok{};
+}
+
+}  // namespace
+
+Expected<NamedStereoSettings> parse_stereo_settings(const std::string& text) {
+  NamedStereoSettings s;
+  s.name = text;
+  if (text == "chosen") {
+    s.params = StereoParams{};
+  } else if (text == "before") {
+    s.params = StereoParams{};
+    s.params.sgbm_mode = SgbmMode::FivePaths;
+    s.params.recover_left_band = false;
+    s.params.block_size = 0;
+    s.params.p1_per_pixel = 8;
+    s.params.p2_per_pixel = 32;
+    s.params.uniqueness_ratio = 10;
+    s.params.speckle_window_size = 100;
+    s.params.speckle_range = 2;
+    s.params.lr_max_diff_px = 1;
+  } else {
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ';')) {
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos) return Error{"'" + item + "': expected key=value"};
+      if (Status st = apply(s.params, item.substr(0, eq), item.substr(eq + 1)); !st)
+        return st.error();
+    }
+  }
+  if (Status st = validate_stereo_params(s.params); !st) return st.error();
+  s.spec = spec_of(s.params);
+  return s;
+}
+
+StereoParams mission_stereo_params(const StereoCalibration& calib, double altitude_m,
+                                   const StereoParams& base) {
+  return stereo_params_for_depth_range(calib, 0.8, altitude_m + 0.7, base);
+}
+
+}  // namespace nadir::cli
