@@ -12,10 +12,10 @@
 
 #include "app/cli/analysis_io.h"
 #include "app/cli/command_registry.h"
-#include "app/cli/stereo_settings.h"
 #include "engine/experiments/stereo_truth.h"
 #include "engine/sim/renderer.h"
 #include "engine/stereo/disparity_eval.h"
+#include "engine/stereo/stereo_settings.h"
 
 namespace nadir::cli {
 namespace {

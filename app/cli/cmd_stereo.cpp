@@ -1,5 +1,6 @@
-// nadir-cli stereo: a left/right image pair and its calibration -> point
-// cloud, through the same StereoPipeline the mission uses.
+// nadir-cli stereo: a left/right image pair and its calibration (or, for an
+// already rectified pair, its focal length and baseline) -> point cloud,
+// through the same StereoPipeline the mission uses.
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "app/cli/command_registry.h"
 #include "engine/cloud/cloud_file.h"
@@ -22,6 +24,11 @@ struct StereoOptions {
   int num_disparities = StereoParams{}.num_disparities;
   int min_disparity_px = StereoParams{}.min_disparity_px;
   int block_size = StereoParams{}.block_size;
+  std::optional<double> near_m, far_m;
+  // --rectified: the images need no rectification; the rig is K = [f 0 cx;
+  // 0 f cy] for both cameras, the right one baseline_m to the right.
+  bool rectified = false;
+  std::optional<double> focal_px, baseline_m, cx_px, cy_px;
 };
 
 // Reads an image, telling a missing file from one OpenCV cannot decode.
@@ -55,6 +62,47 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+// The rig: the calibration file, or the ideal rig of an already rectified pair.
+Expected<StereoCalibration> rig_of(const StereoOptions& o, cv::Size image_size) {
+  if (o.rectified == !o.calib_path.empty())
+    return Error{"give either --calib FILE or --rectified --focal-px F --baseline-m B"};
+  if (!o.rectified) {
+    if (o.focal_px || o.baseline_m || o.cx_px || o.cy_px)
+      return Error{"--focal-px, --baseline-m, --cx and --cy go with --rectified, not --calib"};
+    return load_stereo_calibration(o.calib_path);
+  }
+  if (!o.focal_px || !o.baseline_m)
+    return Error{"--rectified needs --focal-px F and --baseline-m B"};
+  if (!(*o.focal_px > 0 && *o.focal_px < 1e6))
+    return Error{"--focal-px " + std::to_string(*o.focal_px) +
+                 ": must be a positive number of pixels"};
+  if (!(*o.baseline_m > 0 && *o.baseline_m < 100))
+    return Error{"--baseline-m " + std::to_string(*o.baseline_m) + ": must be positive, in metres"};
+  const double cx = o.cx_px.value_or(0.5 * (image_size.width - 1));
+  const double cy = o.cy_px.value_or(0.5 * (image_size.height - 1));
+  if (!(cx >= 0 && cx < image_size.width && cy >= 0 && cy < image_size.height))
+    return Error{"--cx/--cy: the principal point must lie inside the image"};
+  return make_rectified_stereo_rig(image_size, *o.focal_px, *o.baseline_m, cx, cy);
+}
+
+// The matcher: the command's options, the disparity range from --near-m and
+// --far-m when given.
+Expected<StereoParams> params_of(const StereoOptions& o, const StereoCalibration& calib) {
+  StereoParams params;
+  params.algorithm = o.algorithm == "bm" ? StereoAlgorithm::BM : StereoAlgorithm::SGBM;
+  params.num_disparities = o.num_disparities;
+  params.min_disparity_px = o.min_disparity_px;
+  params.block_size = o.block_size;
+  if (o.near_m || o.far_m) {
+    if (!o.near_m || !o.far_m) return Error{"--near-m and --far-m go together"};
+    if (!(*o.near_m > 0 && *o.far_m > *o.near_m))
+      return Error{"--near-m/--far-m: need 0 < near < far (metres)"};
+    params = stereo_params_for_depth_range(calib, *o.near_m, *o.far_m, params);
+  }
+  if (Status s = validate_stereo_params(params); !s) return s.error();
+  return params;
+}
+
 int run_stereo(const StereoOptions& opt) {
   // imread logs its own warnings on stderr; the contract is one line of ours.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
@@ -65,31 +113,26 @@ int run_stereo(const StereoOptions& opt) {
       return fail_bad_input(opt.out_path + ": unknown cloud extension '" + ext +
                             "', expected .ppm (thesis format) or .ply");
   }
-  Expected<StereoCalibration> calib = load_stereo_calibration(opt.calib_path);
-  if (!calib) return fail_bad_input(calib.error().message);
-
-  StereoParams params;
-  params.algorithm = opt.algorithm == "bm" ? StereoAlgorithm::BM : StereoAlgorithm::SGBM;
-  params.num_disparities = opt.num_disparities;
-  params.min_disparity_px = opt.min_disparity_px;
-  params.block_size = opt.block_size;
-  if (Status s = validate_stereo_params(params); !s) return fail_bad_input(s.error().message);
-
   Expected<cv::Mat> left = read_image(opt.left_path, cv::IMREAD_COLOR);
   if (!left) return fail_bad_input(left.error().message);
   // The right image is only matched, so grey is all the pipeline needs.
   Expected<cv::Mat> right = read_image(opt.right_path, cv::IMREAD_GRAYSCALE);
   if (!right) return fail_bad_input(right.error().message);
+  Expected<StereoCalibration> calib = rig_of(opt, left->size());
+  if (!calib) return fail_bad_input(calib.error().message);
+  auto params = params_of(opt, *calib);
+  if (!params) return fail_bad_input(params.error().message);
+  const std::string rig_name = opt.rectified ? std::string("--rectified") : opt.calib_path;
   const cv::Size expected = calib->image_size;
   for (const auto& [path, image] : {std::pair{&opt.left_path, &*left}, {&opt.right_path, &*right}})
     if (image->size() != expected)
       return fail_bad_input(*path + ": image is " + std::to_string(image->cols) + "x" +
-                            std::to_string(image->rows) + ", but " + opt.calib_path + " is for " +
+                            std::to_string(image->rows) + ", but " + rig_name + " is for " +
                             std::to_string(expected.width) + "x" + std::to_string(expected.height));
 
-  const StereoPipeline pipeline(*calib, params);
+  const StereoPipeline pipeline(*calib, *params);
   if (!pipeline.status())
-    return fail_bad_input(opt.calib_path + ": " + pipeline.status().error().message);
+    return fail_bad_input(rig_name + ": " + pipeline.status().error().message);
   StereoTimings t;
   Expected<PointCloud> cloud = pipeline.compute(*left, *right, &t);
   if (!cloud) {
@@ -101,7 +144,7 @@ int run_stereo(const StereoOptions& opt) {
                "stereo: %zu points, density %.1f %%, %s %d disparities from %d; rectify %.1f ms, "
                "disparity %.1f ms, reproject %.1f ms, total %.1f ms\n",
                cloud->points.size(), 100.0 * cloud->density(), opt.algorithm.c_str(),
-               params.num_disparities, params.min_disparity_px, t.rectify_ms, t.disparity_ms,
+               params->num_disparities, params->min_disparity_px, t.rectify_ms, t.disparity_ms,
                t.reproject_ms, t.total_ms);
   if (!opt.out_path.empty()) {
     if (Status s = save_cloud(opt.out_path, *cloud); !s) return fail_bad_input(s.error().message);
@@ -116,8 +159,18 @@ const RegisterCommand kRegisterStereo{
       sub.add_option("LEFT", opt->left_path, "left (reference) image")->required();
       sub.add_option("RIGHT", opt->right_path, "right image")->required();
       sub.add_option("--calib", opt->calib_path,
-                     "stereo calibration, OpenCV YAML (K1 D1 K2 D2 R T)")
-          ->required();
+                     "stereo calibration, OpenCV YAML (K1 D1 K2 D2 R T), e.g. from "
+                     "calibrate-stereo");
+      sub.add_flag("--rectified", opt->rectified,
+                   "the pair is already rectified: give --focal-px and --baseline-m instead of "
+                   "--calib");
+      sub.add_option("--focal-px", opt->focal_px, "--rectified: focal length, pixels");
+      sub.add_option("--baseline-m", opt->baseline_m, "--rectified: baseline, metres");
+      sub.add_option("--cx", opt->cx_px, "--rectified: principal point column (default centre)");
+      sub.add_option("--cy", opt->cy_px, "--rectified: principal point row (default centre)");
+      sub.add_option("--near-m", opt->near_m,
+                     "nearest depth to match, metres (with --far-m: sets the disparity range)");
+      sub.add_option("--far-m", opt->far_m, "farthest depth to match, metres");
       sub.add_option("--out", opt->out_path, "write the cloud: .ppm (thesis format) or .ply");
       sub.add_option("--algorithm", opt->algorithm, "matcher: sgbm (default) or bm")
           ->transform(CLI::IsMember({"sgbm", "bm"}, CLI::ignore_case));
@@ -126,7 +179,7 @@ const RegisterCommand kRegisterStereo{
       sub.add_option("--min-disparity", opt->min_disparity_px,
                      "smallest disparity searched, pixels (default 0)");
       sub.add_option("--block-size", opt->block_size,
-                     "matching window, odd pixels; 0 = 5 for sgbm, 15 for bm");
+                     "matching window, odd pixels; 0 = 3 for sgbm, 15 for bm");
       return [opt] { return run_stereo(*opt); };
     }};
 

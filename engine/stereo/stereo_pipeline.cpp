@@ -14,14 +14,7 @@
 namespace nadir {
 namespace {
 
-constexpr int kSgbmDefaultBlockPx = 5;
-constexpr int kBmDefaultBlockPx = 15;
 constexpr int kDisparityScale = 16;  // OpenCV matchers return 1/16 px fixed point
-
-int effective_block_size(const StereoParams& p) {
-  if (p.block_size > 0) return p.block_size;
-  return p.algorithm == StereoAlgorithm::BM ? kBmDefaultBlockPx : kSgbmDefaultBlockPx;
-}
 
 std::string size_text(const cv::Size& s) {
   return std::to_string(s.width) + "x" + std::to_string(s.height);
@@ -68,7 +61,7 @@ Status validate_stereo_params(const StereoParams& p) {
   if (p.min_disparity_px < 0)
     return Error{"stereo params: min_disparity_px " + std::to_string(p.min_disparity_px) +
                  " is negative (points behind the rig)"};
-  const int block = effective_block_size(p);
+  const int block = stereo_block_size(p);
   const int min_block = p.algorithm == StereoAlgorithm::BM ? 5 : 1;
   if (block % 2 == 0 || block < min_block || block > 255)
     return Error{"stereo params: block_size " + std::to_string(block) + " must be odd and in " +
@@ -136,7 +129,7 @@ StereoPipeline::StereoPipeline(const StereoCalibration& calib, const StereoParam
     return;
   }
   try {
-    m.matcher = std::make_unique<DisparityMatcher>(params, calib.image_size);
+    m.matcher = std::make_unique<DisparityMatcher>(params);
     if (is_rectified_rig(calib)) {
       m.identity_rectification = true;
       rectified_rig_projection(calib, m.P1, m.Q);

@@ -25,7 +25,11 @@ enum class SgbmMode {
 };
 
 // Matcher and filter settings. Disparities are in pixels of the rectified
-// images; depth Z = f_px * baseline_m / disparity_px.
+// images; depth Z = f_px * baseline_m / disparity_px. The defaults are the
+// mission's, chosen by measurement against the simulator's truth and the
+// Middlebury Aloe pair together (README, "Stereo matcher"; nadir-cli
+// experiment-stereo): SGBM in MODE_SGBM_3WAY with the left band recovered,
+// a 3 px window and a 15 % uniqueness margin.
 struct StereoParams {
   StereoAlgorithm algorithm = StereoAlgorithm::SGBM;
   // Smallest disparity searched (px). Raise it when nothing is farther than a
@@ -33,32 +37,35 @@ struct StereoParams {
   int min_disparity_px = 0;
   // Width of the disparity search (px), a positive multiple of 16. Depths
   // nearer than f*B/(min + num - 1) cannot be matched; cost grows linearly
-  // with it, and the leftmost min + num columns get no match (OpenCV leaves
-  // them invalid). See stereo_params_for_depth_range().
+  // with it, and without recover_left_band the leftmost min + num columns get
+  // no match (OpenCV leaves them invalid). See stereo_params_for_depth_range().
   int num_disparities = 64;
-  // Matching window side (px, odd, 1..255). 0 = the algorithm's default: 5 for SGBM
-  // (its smoothness term does the rest), 15 for BM (SAD needs a large window
-  // to be reliable). Larger: smoother and denser but rounds off small things
-  // such as a 10 px cable; smaller: noisier.
+  // Matching window side (px, odd, 1..255). 0 = the algorithm's default: 3 for
+  // SGBM (its smoothness term does the rest; 3 measured better than 5 or 7 on
+  // both the simulator's ground and Aloe: fewer blunders, lower error, the
+  // same cables), 15 for BM (SAD needs a large window to be reliable).
+  // Larger: smoother and denser but rounds off small things such as a 10 px
+  // cable; smaller: noisier.
   int block_size = 0;
   // A match is kept only if its cost beats the second best (outside +-1 px)
   // by this margin (percent, 0 disables). Higher: fewer but surer points; this is what
   // turns ambiguous matches (repetitive texture, a cable along the rows) into
   // holes instead of guesses.
-  int uniqueness_ratio = 10;
+  int uniqueness_ratio = 15;
   // SGBM only: aggregation directions, and the smoothness penalties per
   // pixel of the matching window (P1 = p1_per_pixel * block^2 for a 1 px
   // disparity change between neighbours, P2 for larger jumps). Larger P2:
   // flatter surfaces, fewer blunders on repetitive texture, rounder edges.
-  SgbmMode sgbm_mode = SgbmMode::FivePaths;
+  // 3WAY: the same quality as FivePaths at about 60 % of its CPU time.
+  SgbmMode sgbm_mode = SgbmMode::ThreeWay;
   int p1_per_pixel = 8;
   int p2_per_pixel = 32;
   // The matchers leave the leftmost min + num columns without a match (their
-  // partner could lie left of the right image). With this on, those columns
-  // are matched again in strips whose search reaches only as far as each
-  // strip's partner pixels exist, so everything in the band that both cameras
-  // see within the depth range gets its chance (see disparity_matcher.h).
-  bool recover_left_band = false;
+  // partner could lie left of the right image). With this on, the images are
+  // padded on the left so those columns are matched too, and the band pixels
+  // only the left camera sees are dropped by an occlusion check (see
+  // disparity_matcher.h): about a third more matcher time.
+  bool recover_left_band = true;
   // BM only: windows whose summed prefiltered texture is below this are
   // left unmatched. Higher: fewer points on bland surfaces.
   int texture_threshold = 10;

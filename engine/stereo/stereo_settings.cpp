@@ -1,9 +1,9 @@
-// Parsing of matcher settings specs for experiment-stereo and stereo-eval.
-#include "app/cli/stereo_settings.h"
+// Parsing of matcher settings specs for the stereo experiments and benchmarks.
+#include "engine/stereo/stereo_settings.h"
 
 #include <sstream>
 
-namespace nadir::cli {
+namespace nadir {
 namespace {
 
 const char* mode_name(SgbmMode m) {
@@ -89,7 +89,7 @@ Expected<NamedStereoSettings> parse_stereo_settings(const std::string& text) {
     s.params = StereoParams{};
     s.params.sgbm_mode = SgbmMode::FivePaths;
     s.params.recover_left_band = false;
-    s.params.block_size = 0;
+    s.params.block_size = 5;
     s.params.p1_per_pixel = 8;
     s.params.p2_per_pixel = 32;
     s.params.uniqueness_ratio = 10;
@@ -116,4 +116,4 @@ StereoParams mission_stereo_params(const StereoCalibration& calib, double altitu
   return stereo_params_for_depth_range(calib, 0.8, altitude_m + 0.7, base);
 }
 
-}  // namespace nadir::cli
+}  // namespace nadir

@@ -1,6 +1,7 @@
 // Named matcher settings for the stereo experiments and benchmarks: "before"
 // (the settings up to issue 16), "chosen" (the defaults now), or a spec such
-// as "mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10".
+// as "mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10" (keys not given
+// keep today's defaults).
 #pragma once
 
 #include <string>
@@ -8,7 +9,7 @@
 #include "engine/common/expected.h"
 #include "engine/stereo/stereo_pipeline.h"
 
-namespace nadir::cli {
+namespace nadir {
 
 struct NamedStereoSettings {
   std::string name, spec;  // spec: every setting spelled out, for the report
@@ -23,4 +24,4 @@ Expected<NamedStereoSettings> parse_stereo_settings(const std::string& name_or_s
 StereoParams mission_stereo_params(const StereoCalibration& calib, double altitude_m,
                                    const StereoParams& base);
 
-}  // namespace nadir::cli
+}  // namespace nadir
