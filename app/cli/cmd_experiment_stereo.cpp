@@ -92,7 +92,7 @@ Status run_capture(const std::string& scene, std::uint32_t seed, bool held_out, 
       make_ideal_stereo_rig(rig.width_px, rig.height_px, rig.hfov_deg, rig.baseline_m);
   for (SettingResult& r : results) {
     const StereoParams params =
-        mission_stereo_params(calib, world->spec.uav.altitude_m, r.setting.params);
+        mission_stereo_params(calib, world->spec.uav.altitude_m, r.setting);
     const StereoPipeline pipeline(calib, params);
     const double t0 = cpu_ms();
     Expected<PointCloud> cloud = pipeline.compute(frame.left, frame.right);

@@ -30,7 +30,21 @@ std::string spec_of(const StereoParams& p) {
   return s.str();
 }
 
-Status apply(StereoParams& p, const std::string& key, const std::string& value) {
+Status apply(NamedStereoSettings& s, const std::string& key, const std::string& value) {
+  StereoParams& p = s.params;
+  if (key == "near" || key == "far") {
+    double v = 0;
+    std::size_t used = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !(v > 0 && v < 1000))
+      return Error{key + "=" + value + ": expected a depth in metres"};
+    (key == "near" ? s.near_m : s.far_m) = v;
+    return Ok{};
+  }
   if (key == "alg") {
     if (value != "sgbm" && value != "bm") return Error{"alg must be sgbm or bm"};
     p.algorithm = value == "bm" ? StereoAlgorithm::BM : StereoAlgorithm::SGBM;
@@ -102,18 +116,22 @@ Expected<NamedStereoSettings> parse_stereo_settings(const std::string& text) {
     while (std::getline(ss, item, ';')) {
       const std::size_t eq = item.find('=');
       if (eq == std::string::npos) return Error{"'" + item + "': expected key=value"};
-      if (Status st = apply(s.params, item.substr(0, eq), item.substr(eq + 1)); !st)
+      if (Status st = apply(s, item.substr(0, eq), item.substr(eq + 1)); !st)
         return st.error();
     }
   }
   if (Status st = validate_stereo_params(s.params); !st) return st.error();
   s.spec = spec_of(s.params);
+  if (s.near_m > 0) s.spec += ";near=" + std::to_string(s.near_m).substr(0, 4);
+  if (s.far_m > 0) s.spec += ";far=" + std::to_string(s.far_m).substr(0, 4);
   return s;
 }
 
 StereoParams mission_stereo_params(const StereoCalibration& calib, double altitude_m,
-                                   const StereoParams& base) {
-  return stereo_params_for_depth_range(calib, 0.8, altitude_m + 0.7, base);
+                                   const NamedStereoSettings& settings) {
+  const double near_m = settings.near_m > 0 ? settings.near_m : 0.8;
+  const double far_m = settings.far_m > 0 ? settings.far_m : altitude_m + 0.7;
+  return stereo_params_for_depth_range(calib, near_m, far_m, settings.params);
 }
 
 }  // namespace nadir

@@ -1,7 +1,8 @@
 // Named matcher settings for the stereo experiments and benchmarks: "before"
 // (the settings up to issue 16), "chosen" (the defaults now), or a spec such
 // as "mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10" (keys not given
-// keep today's defaults).
+// keep today's defaults); "near=1.0" / "far=3.0" replace the mission's depth
+// range (metres), to measure what a narrower range would save.
 #pragma once
 
 #include <string>
@@ -14,14 +15,16 @@ namespace nadir {
 struct NamedStereoSettings {
   std::string name, spec;  // spec: every setting spelled out, for the report
   StereoParams params;
+  double near_m = 0, far_m = 0;  // 0: the mission's own depth range
 };
 
 Expected<NamedStereoSettings> parse_stereo_settings(const std::string& name_or_spec);
 
 // The simulated mission's matcher: its depth range runs from just under the
 // highest cable (0.8 m) to just past the ground below the hover (altitude +
-// 0.7 m), as mission/sim/sim_devices.cpp sets it.
+// 0.7 m), as mission/sim/sim_devices.cpp sets it, unless the settings
+// replace it.
 StereoParams mission_stereo_params(const StereoCalibration& calib, double altitude_m,
-                                   const StereoParams& base);
+                                   const NamedStereoSettings& settings);
 
 }  // namespace nadir

@@ -106,15 +106,15 @@ std::vector<NamedStereoSettings>& settings() {
 
 // The mission's disparity range: from just under the highest cable (0.8 m)
 // to past the ground below the hover.
-StereoParams scene_params(const StereoParams& base) {
-  return mission_stereo_params(calib(), world().spec.uav.altitude_m, base);
+StereoParams scene_params(const NamedStereoSettings& settings) {
+  return mission_stereo_params(calib(), world().spec.uav.altitude_m, settings);
 }
 
 const StereoPipeline& pipeline(std::size_t setting) {
   static std::vector<std::unique_ptr<StereoPipeline>> pipelines;
   if (pipelines.empty())
     for (const NamedStereoSettings& s : settings())
-      pipelines.push_back(std::make_unique<StereoPipeline>(calib(), scene_params(s.params)));
+      pipelines.push_back(std::make_unique<StereoPipeline>(calib(), scene_params(s)));
   return *pipelines.at(setting);
 }
 
@@ -274,7 +274,7 @@ void disparity_bench(benchmark::State& state, std::size_t setting) {
     benchmark::DoNotOptimize(d.data);
     least.stop();
   }
-  const StereoParams params = scene_params(settings()[setting].params);
+  const StereoParams params = scene_params(settings()[setting]);
   state.counters["num_disparities"] = params.num_disparities;
   state.counters["valid_pct"] =
       100.0 * cv::countNonZero(d >= params.min_disparity_px * 16) / double(d.total());
@@ -498,7 +498,7 @@ int main(int argc, char** argv) {
   print_interleaved();
   if (summary().empty()) return 0;
   const Times base = baseline_sgbm64();
-  const StereoParams range = scene_params(settings()[0].params);
+  const StereoParams range = scene_params(settings()[0]);
   std::printf("\nCapture path at %dx%d, mission_default (%d disparities from %d):\n",
               world().spec.stereo.width_px, world().spec.stereo.height_px, range.num_disparities,
               range.min_disparity_px);
