@@ -109,12 +109,16 @@ Expected<PairedImages> read_image_list(const std::string& list_path) {
     cv::FileStorage fs(*bytes, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) return Error{list_path + ": not an OpenCV XML/YAML/JSON file"};
     const cv::FileNode list = fs["imagelist"];
-    if (list.empty() || !list.isSeq())
-      return Error{list_path + ": no 'imagelist' sequence of file names"};
-    for (const cv::FileNode& n : list) {
-      if (!n.isString())
-        return Error{list_path + ": 'imagelist' holds a value that is not a file name"};
-      names.push_back(static_cast<std::string>(n));
+    if (list.isString()) {  // a list of one name reads as a plain string
+      names.push_back(static_cast<std::string>(list));
+    } else {
+      if (list.empty() || !list.isSeq())
+        return Error{list_path + ": no 'imagelist' sequence of file names"};
+      for (const cv::FileNode& n : list) {
+        if (!n.isString())
+          return Error{list_path + ": 'imagelist' holds a value that is not a file name"};
+        names.push_back(static_cast<std::string>(n));
+      }
     }
   } catch (const cv::Exception& e) {
     return Error{list_path + ": cannot parse: " + e.err};

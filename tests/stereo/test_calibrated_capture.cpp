@@ -197,5 +197,58 @@ TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
   EXPECT_LT(pooled_m, 0.0025);  // measured 2.3 mm
 }
 
+TEST_F(CalibratedCapture, GlobPairsByWildcardPartAndReportsWhatIsNotUsed) {
+  if (const std::string m = testing::missing_opencv_doc_files(testing::opencv_calibration_files());
+      !m.empty())
+    GTEST_SKIP() << m;
+  const std::string data = testing::opencv_doc_data_dir();
+  fs::create_directories(dir_ / "set");
+  for (const char* id : {"01", "02", "03", "04"})
+    fs::copy_file(data + "/left" + id + ".jpg", dir_ / "set" / ("left" + std::string(id) + ".jpg"));
+  for (const char* id : {"01", "02", "03"})
+    fs::copy_file(data + "/right" + id + ".jpg",
+                  dir_ / "set" / ("right" + std::string(id) + ".jpg"));
+  // A pair without a board: reported, not used.
+  fs::copy_file(data + "/left.jpg", dir_ / "set" / "left_x.jpg");
+  fs::copy_file(data + "/right.jpg", dir_ / "set" / "right_x.jpg");
+  const std::string set = (dir_ / "set").string();
+  const testing::CliRun r = run("calibrate-stereo --left '" + set + "/left*.jpg' --right '" + set +
+                                "/right*.jpg' --square-m 0.025 --json -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["images_used"], 3);
+  EXPECT_NE(r.err.find("left04.jpg has no partner image: not used"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("left_x.jpg: board NOT found"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not used: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[ 4/4]"), std::string::npos) << "a progress line per pair: " << r.err;
+}
+
+TEST_F(CalibratedCapture, BadInputIsOneLineNamingWhatIsWrong) {
+  struct Case {
+    std::string args, message;
+  };
+  const std::string d = dir_.string();
+  write("empty.xml",
+        "<?xml version=\"1.0\"?>\n<opencv_storage>\n<imagelist></imagelist>\n</opencv_storage>\n");
+  write(
+      "odd.xml",
+      "<?xml "
+      "version=\"1.0\"?>\n<opencv_storage>\n<imagelist>\"a.jpg\"</imagelist>\n</opencv_storage>\n");
+  const Case cases[] = {
+      {"--square-m 0.025", "give the images"},
+      {"--left '" + d + "/l*.png' --right '" + d + "/r*.png' --square-m 0.025", "no file matches"},
+      {"--list " + d + "/none.xml --square-m 0.025", "none.xml"},
+      {"--list " + d + "/empty.xml --square-m 0.025", "'imagelist'"},
+      {"--list " + d + "/odd.xml --square-m 0.025", "alternate left and right"},
+      {"--list " + d + "/odd.xml --board 9by6 --square-m 0.025", "--board '9by6'"},
+      {"--list " + d + "/odd.xml --square-m -1", "--square-m"},
+  };
+  for (const Case& c : cases) {
+    const testing::CliRun r = run("calibrate-stereo " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace nadir

@@ -108,5 +108,33 @@ TEST_F(StereoEvalCli, PrintsBothMatchersScoresAsTheIssueSpecifies) {
   EXPECT_NE(size.err.find("small.png: ground truth is 10x10"), std::string::npos) << size.err;
 }
 
+TEST_F(StereoEvalCli, ExperimentStereoScoresTheBandAgainstTheSimulatorsTruth) {
+  // One simulated capture of each set, every 8th pixel, no Aloe.
+  const testing::CliRun r =
+      run("experiment-stereo --scenes mission_default --seeds 1 --held-out 2 --step 8 --settings "
+          "before,chosen --aloe " +
+          dir_.string() + " --json -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["setting"], "before");
+  EXPECT_EQ(j[1]["setting"], "chosen");
+  for (const char* set : {"tuning", "held_out"}) {
+    const nlohmann::json& before = j[0][set];
+    const nlohmann::json& chosen = j[1][set];
+    // Before: the band has no point; now the ground both cameras see has
+    // points almost everywhere, the band included, without more blunders.
+    EXPECT_EQ(before["band_density"].get<double>(), 0.0) << set;
+    EXPECT_GT(chosen["ground_matchable_density"].get<double>(), 0.97) << set;
+    EXPECT_GT(chosen["band_matchable_density"].get<double>(), 0.95) << set;
+    EXPECT_GT(chosen["ground_density"].get<double>(), before["ground_density"].get<double>() + 0.15)
+        << set;
+    // Measured: 0.6 / 1.0 % against 1.2 / 1.7 % before.
+    EXPECT_LT(chosen["ground_gross"].get<double>(), before["ground_gross"].get<double>()) << set;
+    EXPECT_GT(chosen["band_cable_recall"].get<double>(), 0.3) << set;
+  }
+  EXPECT_NE(r.err.find("no Aloe pair"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace nadir
