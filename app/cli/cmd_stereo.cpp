@@ -141,11 +141,12 @@ int run_stereo(const StereoOptions& opt) {
   }
   cloud->time = utc_timestamp();
   std::fprintf(stderr,
-               "stereo: %zu points, density %.1f %%, %s %d disparities from %d; rectify %.1f ms, "
-               "disparity %.1f ms, reproject %.1f ms, total %.1f ms\n",
+               "stereo: %zu points, density %.1f %%, %s %d disparities from %d, depths kept "
+               "%.2f-%.2f m (--near-m/--far-m); rectify %.1f ms, disparity %.1f ms, reproject "
+               "%.1f ms, total %.1f ms\n",
                cloud->points.size(), 100.0 * cloud->density(), opt.algorithm.c_str(),
-               params->num_disparities, params->min_disparity_px, t.rectify_ms, t.disparity_ms,
-               t.reproject_ms, t.total_ms);
+               params->num_disparities, params->min_disparity_px, params->min_depth_m,
+               params->max_depth_m, t.rectify_ms, t.disparity_ms, t.reproject_ms, t.total_ms);
   if (!opt.out_path.empty()) {
     if (Status s = save_cloud(opt.out_path, *cloud); !s) return fail_bad_input(s.error().message);
   }

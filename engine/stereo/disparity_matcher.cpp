@@ -1,5 +1,6 @@
-// The matchers behind StereoPipeline::disparity(): one OpenCV matcher over
-// the full range, and the band strips (see the header for why they work).
+// The matcher behind StereoPipeline::disparity(): one OpenCV matcher over
+// the full range, on images padded on the left when the band is recovered
+// (see the header for why that works), and the occlusion check.
 #include "engine/stereo/disparity_matcher.h"
 
 #include <algorithm>

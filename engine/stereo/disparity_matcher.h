@@ -11,7 +11,7 @@
 // camera alone sees (their partner lies left of the right image) still get
 // the best match on offer, a wrong one: an occlusion check over the whole
 // map drops them (drop_occluded_matches). Measured: the padding costs the
-// matcher about a third more time for the 32 % more columns it matches
+// matcher about a third more time for the 37 % more columns it matches
 // (160 disparities at 640 px; README, "Stereo matcher").
 #pragma once
 

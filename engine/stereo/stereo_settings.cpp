@@ -116,8 +116,7 @@ Expected<NamedStereoSettings> parse_stereo_settings(const std::string& text) {
     while (std::getline(ss, item, ';')) {
       const std::size_t eq = item.find('=');
       if (eq == std::string::npos) return Error{"'" + item + "': expected key=value"};
-      if (Status st = apply(s, item.substr(0, eq), item.substr(eq + 1)); !st)
-        return st.error();
+      if (Status st = apply(s, item.substr(0, eq), item.substr(eq + 1)); !st) return st.error();
     }
   }
   if (Status st = validate_stereo_params(s.params); !st) return st.error();
