@@ -1,6 +1,8 @@
 // nadir-cli calibrate-stereo: chessboard pairs -> the stereo calibration YAML
 // that `stereo --calib` and the console's --stereo-calib read, with the
 // figures that say whether the calibration is any good.
+#include <unistd.h>
+
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -9,12 +11,15 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 
 #include "app/cli/analysis_io.h"
+#include "app/cli/buffered_report.h"
 #include "app/cli/calibration_inputs.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/flag_checks.h"
+#include "engine/common/printable_text.h"
+#include "engine/image/image_io.h"
 #include "engine/stereo/stereo_calibrator.h"
 
 namespace nadir::cli {
@@ -38,21 +43,9 @@ Expected<cv::Size> parse_board(const std::string& text) {
   return cv::Size(w, h);
 }
 
+// A file name as the report prints it (escaped: it may hold any bytes).
 std::string file_name(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
-}
-
-Expected<cv::Mat> read_grey(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Error{path + ": no such file"};
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    return Error{path + ": cannot decode image: " + e.err};
-  }
-  if (image.empty()) return Error{path + ": not a readable image (PNG, JPEG, PPM, ...)"};
-  return image;
+  return printable_text(std::filesystem::path(path).filename().string());
 }
 
 struct Detections {
@@ -70,16 +63,16 @@ struct ImageResult {
 
 ImageResult detect(const std::string& path, cv::Size board) {
   ImageResult r;
-  auto image = read_grey(path);
+  auto image = read_image(path, ImageColor::Gray);
   if (!image) {
-    r.why = image.error().message;
+    r.why = printable_text(image.error().message);
     r.status = "unreadable";
     return r;
   }
-  r.size = image->size();
-  r.corners = find_chessboard_corners(*image, board);
+  r.size = image->image.size();
+  r.corners = find_chessboard_corners(image->image, board);
   if (!r.corners) {
-    r.why = path + ": board not found";
+    r.why = printable_text(path) + ": board not found";
     r.status = "board NOT found";
     return r;
   }
@@ -111,15 +104,21 @@ cv::Size common_size(const std::vector<std::pair<ImageResult, ImageResult>>& res
   return cv::Size(best.first, best.second);
 }
 
-Detections detect_all(const std::vector<ImagePair>& pairs, cv::Size board) {
+// A line per pair into the report, and on a terminal also to stderr as it
+// happens (the report itself is printed only once the calibration is written).
+Detections detect_all(const std::vector<ImagePair>& pairs, cv::Size board, std::FILE* report) {
+  const bool live = isatty(STDERR_FILENO);
   std::vector<std::pair<ImageResult, ImageResult>> results;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     results.emplace_back(detect(pairs[i].left_path, board), detect(pairs[i].right_path, board));
     const auto& [l, r] = results.back();
-    std::fprintf(stderr, "calibrate-stereo: [%2zu/%zu] %s: %s | %s: %s%s\n", i + 1, pairs.size(),
-                 file_name(pairs[i].left_path).c_str(), l.status.c_str(),
-                 file_name(pairs[i].right_path).c_str(), r.status.c_str(),
-                 l.corners && r.corners ? "" : "  -> pair not used");
+    char line[1024];
+    std::snprintf(line, sizeof line, "calibrate-stereo: [%2zu/%zu] %s: %s | %s: %s%s\n", i + 1,
+                  pairs.size(), file_name(pairs[i].left_path).c_str(), l.status.c_str(),
+                  file_name(pairs[i].right_path).c_str(), r.status.c_str(),
+                  l.corners && r.corners ? "" : "  -> pair not used");
+    std::fputs(line, report);
+    if (live) std::fputs(line, stderr);
   }
   Detections d;
   d.image_size = common_size(results);
@@ -130,50 +129,50 @@ Detections detect_all(const std::vector<ImagePair>& pairs, cv::Size board) {
       continue;
     }
     if (l.size != d.image_size || r.size != d.image_size) {
-      d.not_found.push_back(pairs[i].left_path + " + " + file_name(pairs[i].right_path) + ": " +
-                            size_text(l.size) + " / " + size_text(r.size) +
-                            ", the other pairs are " + size_text(d.image_size));
+      d.not_found.push_back(printable_text(pairs[i].left_path) + " + " +
+                            file_name(pairs[i].right_path) + ": " + size_text(l.size) + " / " +
+                            size_text(r.size) + ", the other pairs are " + size_text(d.image_size));
       continue;
     }
     CalibrationView v{file_name(pairs[i].left_path) + " + " + file_name(pairs[i].right_path),
                       l.corners->corners, r.corners->corners};
     if (align_corner_order(v.left, v.right))
-      std::fprintf(stderr, "calibrate-stereo: %s: right corners listed in reverse, reordered\n",
+      std::fprintf(report, "calibrate-stereo: %s: right corners listed in reverse, reordered\n",
                    v.name.c_str());
     d.views.push_back(std::move(v));
   }
   return d;
 }
 
-void print_camera(const char* name, const cv::Mat& K, const cv::Mat& D) {
-  std::fprintf(stderr, "  %s camera: fx %.2f fy %.2f px, cx %.2f cy %.2f px, distortion", name,
+void print_camera(std::FILE* out, const char* name, const cv::Mat& K, const cv::Mat& D) {
+  std::fprintf(out, "  %s camera: fx %.2f fy %.2f px, cx %.2f cy %.2f px, distortion", name,
                K.at<double>(0, 0), K.at<double>(1, 1), K.at<double>(0, 2), K.at<double>(1, 2));
-  for (int i = 0; i < int(D.total()); ++i) std::fprintf(stderr, " %.4f", D.at<double>(i));
-  std::fprintf(stderr, "\n");
+  for (int i = 0; i < int(D.total()); ++i) std::fprintf(out, " %.4f", D.at<double>(i));
+  std::fprintf(out, "\n");
 }
 
-void print_report(const StereoCalibrationReport& r, const Detections& d) {
-  std::fprintf(stderr, "calibrate-stereo: per-view reprojection error (px, left / right):\n");
+void print_report(std::FILE* out, const StereoCalibrationReport& r, const Detections& d) {
+  std::fprintf(out, "calibrate-stereo: per-view reprojection error (px, left / right):\n");
   for (const ViewError& v : r.views)
-    std::fprintf(stderr, "  %-28s %6.3f / %6.3f%s\n", v.name.c_str(), v.left_rms_px, v.right_rms_px,
+    std::fprintf(out, "  %-28s %6.3f / %6.3f%s\n", v.name.c_str(), v.left_rms_px, v.right_rms_px,
                  v.dropped ? "  DROPPED (outlier)" : "");
-  for (const std::string& n : r.notes) std::fprintf(stderr, "  note: %s\n", n.c_str());
-  for (const std::string& n : d.not_found) std::fprintf(stderr, "  not used: %s\n", n.c_str());
+  for (const std::string& n : r.notes) std::fprintf(out, "  note: %s\n", n.c_str());
+  for (const std::string& n : d.not_found) std::fprintf(out, "  not used: %s\n", n.c_str());
   const StereoCalibration& c = r.calibration;
-  std::fprintf(stderr,
+  std::fprintf(out,
                "  views used: %d of %zu pairs; RMS reprojection error %.3f px (stereo), each "
                "camera alone %.3f / %.3f px\n",
                r.views_used, r.views.size() + d.not_found.size(), r.rms_px, r.left_rms_px,
                r.right_rms_px);
-  print_camera("left ", c.K1, c.D1);
-  print_camera("right", c.K2, c.D2);
+  print_camera(out, "left ", c.K1, c.D1);
+  print_camera(out, "right", c.K2, c.D2);
   cv::Mat rvec;
   cv::Rodrigues(c.R, rvec);
-  std::fprintf(stderr,
+  std::fprintf(out,
                "  baseline %.4f m (T = %.4f %.4f %.4f m), rotation between the cameras %.3f deg\n",
                c.baseline_m(), c.T.at<double>(0), c.T.at<double>(1), c.T.at<double>(2),
                cv::norm(rvec) * 180.0 / CV_PI);
-  std::fprintf(stderr,
+  std::fprintf(out,
                "  rectified: focal length %.2f px; epipolar error on the corners %.3f px RMS, "
                "%.3f px max\n",
                r.rectified_f_px, r.epipolar_rms_px, r.epipolar_max_px);
@@ -202,46 +201,54 @@ Expected<PairedImages> gather(const CalibrateOptions& o) {
 
 int run_calibrate(const CalibrateOptions& o) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  if (Status s = check_output_paths({o.out_path, o.json_out}); !s)
+    return fail_bad_input(s.error().message);
   auto board = parse_board(o.board);
   if (!board) return fail_bad_input(board.error().message);
-  if (!(o.square_m > 0 && o.square_m < 10))
-    return fail_bad_input("--square-m " + std::to_string(o.square_m) +
-                          ": the side of one square in metres, e.g. 0.025");
   auto pairs = gather(o);
   if (!pairs) return fail_bad_input(pairs.error().message);
+  // The report goes to stdout once the calibration is written, unless the
+  // JSON does: an error is then the only line on stderr.
+  BufferedReport report;
+  std::FILE* out = report.file();
   for (const std::string& u : pairs->unpaired)
-    std::fprintf(stderr, "calibrate-stereo: %s has no partner image: not used\n", u.c_str());
+    std::fprintf(out, "calibrate-stereo: %s has no partner image: not used\n",
+                 printable_text(u).c_str());
 
-  const Detections d = detect_all(pairs->pairs, *board);
+  const Detections d = detect_all(pairs->pairs, *board, out);
   const ChessboardSpec spec{*board, o.square_m};
   StereoCalibratorOptions copt;
   copt.outlier_factor = o.outlier_factor;
   copt.min_outlier_px = o.min_outlier_px;
-  auto report = calibrate_stereo_rig(d.views, spec, d.image_size, copt);
-  if (!report) return fail_bad_input(report.error().message);
-  print_report(*report, d);
+  auto calibrated = calibrate_stereo_rig(d.views, spec, d.image_size, copt);
+  if (!calibrated)
+    return fail_bad_input(calibrated.error().message + " (the board was found in both images of " +
+                          std::to_string(d.views.size()) + " of " +
+                          std::to_string(pairs->pairs.size()) + " pairs)");
+  print_report(out, *calibrated, d);
 
-  StereoCalibration calib = report->calibration;
+  StereoCalibration calib = calibrated->calibration;
   char comment[256];
   std::snprintf(comment, sizeof comment,
                 "nadir-cli calibrate-stereo %s: %d views of a %dx%d board, %.4f m squares; RMS "
                 "%.3f px, rectified epipolar error %.3f px RMS",
-                utc_now().c_str(), report->views_used, board->width, board->height, o.square_m,
-                report->rms_px, report->epipolar_rms_px);
+                utc_now().c_str(), calibrated->views_used, board->width, board->height, o.square_m,
+                calibrated->rms_px, calibrated->epipolar_rms_px);
   calib.comment = comment;
   if (!o.out_path.empty()) {
     if (Status s = save_stereo_calibration(o.out_path, calib); !s)
       return fail_bad_input(s.error().message);
-    std::fprintf(stderr, "calibrate-stereo: wrote %s\n", o.out_path.c_str());
+    std::fprintf(out, "calibrate-stereo: wrote %s\n", printable_text(o.out_path).c_str());
   }
   if (!o.json_out.empty()) {
-    const nlohmann::json j = {{"rms_px", report->rms_px},
+    const nlohmann::json j = {{"rms_px", calibrated->rms_px},
                               {"baseline_m", calib.baseline_m()},
                               {"fx_px", calib.K1.at<double>(0, 0)},
-                              {"images_used", report->views_used},
-                              {"epipolar_rms_px", report->epipolar_rms_px}};
+                              {"images_used", calibrated->views_used},
+                              {"epipolar_rms_px", calibrated->epipolar_rms_px}};
     if (Status s = write_json(o.json_out, j); !s) return fail_bad_input(s.error().message);
   }
+  if (o.json_out != "-") report.print_to(stdout);
   return kExitOk;
 }
 
@@ -258,13 +265,16 @@ const RegisterCommand kRegisterCalibrateStereo{
                      "stereo_calib.xml");
       sub.add_option("--board", o->board, "inner corners COLSxROWS (default 9x6)");
       sub.add_option("--square-m", o->square_m, "side of one chessboard square, metres")
-          ->required();
+          ->required()
+          ->check(positive_up_to(10));
       sub.add_option("--out", o->out_path, "write the calibration (OpenCV YAML)");
       sub.add_option("--json", o->json_out, "write the figures as JSON to a file, or - for stdout");
       sub.add_option("--outlier-factor", o->outlier_factor,
-                     "drop a view whose error exceeds this x the median view's (default 2)");
+                     "drop a view whose error exceeds this x the median view's (default 2)")
+          ->check(finite_in(1, 1000));
       sub.add_option("--outlier-min-px", o->min_outlier_px,
-                     "... and this many pixels (default 0.3)");
+                     "... and this many pixels (default 0.3)")
+          ->check(finite_in(0, 1000));
       return [o] { return run_calibrate(*o); };
     }};
 

@@ -2,17 +2,20 @@
 // simulator's truth (ground and cable pixels, the left band apart, tuning and
 // held-out seeds reported separately) and on the real Middlebury Aloe pair.
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "app/cli/analysis_io.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/flag_checks.h"
+#include "engine/common/printable_text.h"
 #include "engine/experiments/stereo_truth.h"
+#include "engine/image/image_io.h"
 #include "engine/sim/renderer.h"
 #include "engine/stereo/disparity_eval.h"
 #include "engine/stereo/stereo_settings.h"
@@ -91,8 +94,7 @@ Status run_capture(const std::string& scene, std::uint32_t seed, bool held_out, 
   const StereoCalibration calib =
       make_ideal_stereo_rig(rig.width_px, rig.height_px, rig.hfov_deg, rig.baseline_m);
   for (SettingResult& r : results) {
-    const StereoParams params =
-        mission_stereo_params(calib, world->spec.uav.altitude_m, r.setting);
+    const StereoParams params = mission_stereo_params(calib, world->spec.uav.altitude_m, r.setting);
     const StereoPipeline pipeline(calib, params);
     const double t0 = cpu_ms();
     Expected<PointCloud> cloud = pipeline.compute(frame.left, frame.right);
@@ -105,19 +107,27 @@ Status run_capture(const std::string& scene, std::uint32_t seed, bool held_out, 
     (held_out ? r.held_out_cpu_ms : r.tune_cpu_ms) += ms;
     ++(held_out ? r.held_out_captures : r.tune_captures);
   }
-  std::fprintf(stderr, "experiment-stereo: %s seed %u%s done\n", scene.c_str(), seed,
-               held_out ? " (held out)" : "");
+  if (isatty(STDERR_FILENO))
+    std::fprintf(stderr, "  %s seed %u%s done\n", printable_text(scene).c_str(), seed,
+                 held_out ? " (held out)" : "");
   return Ok{};
 }
 
 // The Aloe pair with each setting's matcher (range from the ground truth).
+// Its absence (no opencv-doc) is said in the report, never an error.
 void run_aloe(const std::string& dir, std::vector<SettingResult>& results,
-              std::optional<DisparityScores>& opencv) {
-  const cv::Mat l = cv::imread(dir + "/aloeL.jpg"), r = cv::imread(dir + "/aloeR.jpg");
-  const cv::Mat gt = cv::imread(dir + "/aloeGT.png", cv::IMREAD_UNCHANGED);
-  if (l.empty() || r.empty() || !check_ground_truth(gt, l.size(), "aloeGT.png")) {
-    std::fprintf(stderr, "experiment-stereo: no Aloe pair in %s (install opencv-doc): skipped\n",
-                 dir.c_str());
+              std::optional<DisparityScores>& opencv, std::string& why_not) {
+  auto lf = read_image(dir + "/aloeL.jpg", ImageColor::Bgr);
+  auto rf = read_image(dir + "/aloeR.jpg", ImageColor::Bgr);
+  auto gf = read_image(dir + "/aloeGT.png", ImageColor::GrayKeepDepth);
+  for (const auto* f : {&lf, &rf, &gf})
+    if (!*f) {
+      why_not = printable_text(f->error().message) + " (install opencv-doc, or give --aloe DIR)";
+      return;
+    }
+  const cv::Mat &l = lf->image, &r = rf->image, &gt = gf->image;
+  if (Status s = check_ground_truth(gt, l.size(), "aloeGT.png"); !s || r.size() != l.size()) {
+    why_not = s ? std::string("aloeR.jpg: not the size of aloeL.jpg") : s.error().message;
     return;
   }
   const int num = disparities_for_ground_truth(gt, 1.0);
@@ -133,17 +143,17 @@ void run_aloe(const std::string& dir, std::vector<SettingResult>& results,
   }
 }
 
-void print_row(const char* name, const char* set, const StereoTruthScores& s, double cpu,
-               const std::optional<DisparityScores>& aloe) {
-  std::fprintf(
-      stderr, "%-18s %-8s %6.1f %6.1f %6.1f %6.1f %6.2f %6.2f %6.2f %6.1f %6.1f %6.1f %6.1f", name,
-      set, 100 * s.ground_density(), 100 * s.ground_matchable_density(), 100 * s.band_density(),
-      100 * s.band_matchable_density(), 100 * s.bad1(), 100 * s.gross(), 100 * s.band_gross(),
-      s.mae_mm(), 100 * s.cable_recall(), 100 * s.band_cable_recall(), cpu);
+void print_row(std::FILE* out, const char* name, const char* set, const StereoTruthScores& s,
+               double cpu, const std::optional<DisparityScores>& aloe) {
+  std::fprintf(out, "%-18s %-8s %6.1f %6.1f %6.1f %6.1f %6.2f %6.2f %6.2f %6.1f %6.1f %6.1f %6.1f",
+               name, set, 100 * s.ground_density(), 100 * s.ground_matchable_density(),
+               100 * s.band_density(), 100 * s.band_matchable_density(), 100 * s.bad1(),
+               100 * s.gross(), 100 * s.band_gross(), s.mae_mm(), 100 * s.cable_recall(),
+               100 * s.band_cable_recall(), cpu);
   if (aloe)
-    std::fprintf(stderr, " | %5.2f %5.2f %5.2f %5.1f", 100 * aloe->bad1, 100 * aloe->bad2,
+    std::fprintf(out, " | %5.2f %5.2f %5.2f %5.1f", 100 * aloe->bad1, 100 * aloe->bad2,
                  aloe->mae_px, 100 * aloe->density);
-  std::fprintf(stderr, "\n");
+  std::fprintf(out, "\n");
 }
 
 json scores_json(const StereoTruthScores& s, double cpu_ms_per_capture) {
@@ -160,33 +170,36 @@ json scores_json(const StereoTruthScores& s, double cpu_ms_per_capture) {
           {"stereo_cpu_ms", cpu_ms_per_capture}};
 }
 
-void report(const std::vector<SettingResult>& results, const std::optional<DisparityScores>& opencv,
+void report(std::FILE* out, const std::vector<SettingResult>& results,
+            const std::optional<DisparityScores>& opencv, const std::string& no_aloe,
             const Options& o) {
-  std::fprintf(stderr,
+  std::fprintf(out,
                "\nSimulator truth (scenes %s; tuning seeds %s, held-out %s; every %d px):\n"
                "ground %%: share of ground pixels with a point (all / both cameras see), band "
                "alone; bad1: |disparity error| > 1 px; gross: depth error > 5 cm (bandgr: in the "
                "band); cable %%: cable "
                "pixels with a point within 5 cm | Aloe (Middlebury, real): bad1 bad2 %% mae_px "
                "density %%\n",
-               o.scenes.c_str(), o.tune_seeds.c_str(), o.held_out_seeds.c_str(), o.step_px);
-  std::fprintf(stderr, "%-18s %-8s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s | %s\n", "setting",
+               printable_text(o.scenes).c_str(), printable_text(o.tune_seeds).c_str(),
+               printable_text(o.held_out_seeds).c_str(), o.step_px);
+  std::fprintf(out, "%-18s %-8s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s %6s | %s\n", "setting",
                "seeds", "ground", "visib", "band", "bandvi", "bad1", "gross", "bandgr", "mae_mm",
                "cable", "bandcb", "cpu_ms", "aloe bad1 bad2 mae density");
   for (const SettingResult& r : results) {
-    print_row(r.setting.name.c_str(), "tuning", r.tune,
+    print_row(out, r.setting.name.c_str(), "tuning", r.tune,
               r.tune_cpu_ms / std::max(1, r.tune_captures), r.aloe);
-    print_row(r.setting.name.c_str(), "held-out", r.held_out,
+    print_row(out, r.setting.name.c_str(), "held-out", r.held_out,
               r.held_out_cpu_ms / std::max(1, r.held_out_captures), std::nullopt);
   }
   if (opencv)
-    std::fprintf(stderr,
+    std::fprintf(out,
                  "OpenCV StereoSGBM, sample defaults, on Aloe: bad1 %.2f bad2 %.2f %%, mae %.2f "
                  "px, density %.1f %%\n",
                  100 * opencv->bad1, 100 * opencv->bad2, opencv->mae_px, 100 * opencv->density);
-  std::fprintf(stderr, "settings:\n");
+  if (!opencv) std::fprintf(out, "Aloe not measured: %s\n", no_aloe.c_str());
+  std::fprintf(out, "settings:\n");
   for (const SettingResult& r : results)
-    std::fprintf(stderr, "  %-18s %s\n", r.setting.name.c_str(), r.setting.spec.c_str());
+    std::fprintf(out, "  %-18s %s\n", r.setting.name.c_str(), r.setting.spec.c_str());
 }
 
 int run(const Options& o) {
@@ -195,7 +208,7 @@ int run(const Options& o) {
   if (!tune) return fail_bad_input(tune.error().message);
   auto held = parse_seeds(o.held_out_seeds, "--held-out");
   if (!held) return fail_bad_input(held.error().message);
-  if (o.step_px < 1 || o.step_px > 16) return fail_bad_input("--step must be 1..16");
+  if (Status s = check_output_paths({o.json_out}); !s) return fail_bad_input(s.error().message);
   std::vector<SettingResult> results;
   for (const std::string& name : split(o.settings)) {
     auto s = parse_stereo_settings(name);
@@ -211,8 +224,8 @@ int run(const Options& o) {
         return fail_bad_input(st.error().message);
   }
   std::optional<DisparityScores> opencv;
-  run_aloe(o.aloe_dir, results, opencv);
-  report(results, opencv, o);
+  std::string no_aloe;
+  run_aloe(o.aloe_dir, results, opencv, no_aloe);
   if (!o.json_out.empty()) {
     json j = json::array();
     for (const SettingResult& r : results) {
@@ -230,6 +243,8 @@ int run(const Options& o) {
     }
     if (Status s = write_json(o.json_out, j); !s) return fail_bad_input(s.error().message);
   }
+  // The table once the JSON is written; with --json - the JSON owns stdout.
+  if (o.json_out != "-") report(stdout, results, opencv, no_aloe, o);
   return kExitOk;
 }
 
@@ -246,7 +261,8 @@ const RegisterCommand kRegister{
           "comma-separated settings: names (before, chosen) or "
           "'mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10' (default before,chosen)");
       sub.add_option("--aloe", o->aloe_dir, "folder with aloeL.jpg, aloeR.jpg, aloeGT.png");
-      sub.add_option("--step", o->step_px, "truth sampled every N pixels (default 2)");
+      sub.add_option("--step", o->step_px, "truth sampled every N pixels (default 2)")
+          ->check(integer_in(1, 16));
       sub.add_option("--json", o->json_out, "write the results as JSON to a file, or - for stdout");
       return [o] { return run(*o); };
     }};

@@ -1,5 +1,5 @@
-// nadir-cli stereo: a left/right image pair and its calibration (or, for an
-// already rectified pair, its focal length and baseline) -> point cloud,
+// nadir-cli stereo: a left/right image pair and its calibration (or the
+// focal length and baseline of an already rectified pair) -> point cloud,
 // through the same StereoPipeline the mission uses.
 #include <cctype>
 #include <chrono>
@@ -7,12 +7,14 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 
 #include "app/cli/command_registry.h"
+#include "app/cli/flag_checks.h"
 #include "engine/cloud/cloud_file.h"
+#include "engine/common/input_file.h"
+#include "engine/common/printable_text.h"
+#include "engine/image/image_io.h"
 #include "engine/stereo/stereo_pipeline.h"
 
 namespace nadir::cli {
@@ -31,20 +33,11 @@ struct StereoOptions {
   std::optional<double> focal_px, baseline_m, cx_px, cy_px;
 };
 
-// Reads an image, telling a missing file from one OpenCV cannot decode.
-Expected<cv::Mat> read_image(const std::string& path, int flags) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Error{path + ": no such file"};
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a directory"};
-  cv::Mat image;
-  try {
-    image = cv::imread(path, flags);
-  } catch (const cv::Exception& e) {
-    return Error{path + ": cannot decode image: " + e.err};
-  }
-  if (image.empty()) return Error{path + ": not a readable image (PNG, JPEG, PPM, ...)"};
-  return image;
-}
+// The matcher's cost volume is width x height x disparities 16-bit costs:
+// 2^29 of them (1 GiB) is the most a command line may ask for (a real
+// rectified pair such as Middlebury's Aloe, 1282x1110 with 208 disparities,
+// needs 0.3 G; the 3-way matcher keeps only a few rows of them at a time).
+constexpr double kMaxCostVolume = double(1u << 29);
 
 // The capture time as one token, as the thesis format wants it.
 std::string utc_timestamp() {
@@ -62,22 +55,19 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// The rig: the calibration file, or the ideal rig of an already rectified pair.
-Expected<StereoCalibration> rig_of(const StereoOptions& o, cv::Size image_size) {
+// --calib FILE or --rectified with its rig, never both.
+Status check_rig_flags(const StereoOptions& o) {
   if (o.rectified == !o.calib_path.empty())
     return Error{"give either --calib FILE or --rectified --focal-px F --baseline-m B"};
-  if (!o.rectified) {
-    if (o.focal_px || o.baseline_m || o.cx_px || o.cy_px)
-      return Error{"--focal-px, --baseline-m, --cx and --cy go with --rectified, not --calib"};
-    return load_stereo_calibration(o.calib_path);
-  }
-  if (!o.focal_px || !o.baseline_m)
+  if (!o.rectified && (o.focal_px || o.baseline_m || o.cx_px || o.cy_px))
+    return Error{"--focal-px, --baseline-m, --cx and --cy go with --rectified, not --calib"};
+  if (o.rectified && (!o.focal_px || !o.baseline_m))
     return Error{"--rectified needs --focal-px F and --baseline-m B"};
-  if (!(*o.focal_px > 0 && *o.focal_px < 1e6))
-    return Error{"--focal-px " + std::to_string(*o.focal_px) +
-                 ": must be a positive number of pixels"};
-  if (!(*o.baseline_m > 0 && *o.baseline_m < 100))
-    return Error{"--baseline-m " + std::to_string(*o.baseline_m) + ": must be positive, in metres"};
+  return Ok{};
+}
+
+// The ideal rig of an already rectified pair of this size.
+Expected<StereoCalibration> rectified_rig(const StereoOptions& o, cv::Size image_size) {
   const double cx = o.cx_px.value_or(0.5 * (image_size.width - 1));
   const double cy = o.cy_px.value_or(0.5 * (image_size.height - 1));
   if (!(cx >= 0 && cx < image_size.width && cy >= 0 && cy < image_size.height))
@@ -86,7 +76,7 @@ Expected<StereoCalibration> rig_of(const StereoOptions& o, cv::Size image_size) 
 }
 
 // The matcher: the command's options, the disparity range from --near-m and
-// --far-m when given.
+// --far-m when given; the range must fit the rig's image and memory.
 Expected<StereoParams> params_of(const StereoOptions& o, const StereoCalibration& calib) {
   StereoParams params;
   params.algorithm = o.algorithm == "bm" ? StereoAlgorithm::BM : StereoAlgorithm::SGBM;
@@ -95,36 +85,61 @@ Expected<StereoParams> params_of(const StereoOptions& o, const StereoCalibration
   params.block_size = o.block_size;
   if (o.near_m || o.far_m) {
     if (!o.near_m || !o.far_m) return Error{"--near-m and --far-m go together"};
-    if (!(*o.near_m > 0 && *o.far_m > *o.near_m))
-      return Error{"--near-m/--far-m: need 0 < near < far (metres)"};
+    if (!(*o.far_m > *o.near_m)) return Error{"--near-m/--far-m: need near < far (metres)"};
     params = stereo_params_for_depth_range(calib, *o.near_m, *o.far_m, params);
   }
   if (Status s = validate_stereo_params(params); !s) return s.error();
+  const cv::Size size = calib.image_size;
+  const std::string range = o.near_m ? "--near-m/--far-m give " : "";
+  if (params.num_disparities + params.min_disparity_px >= size.width)
+    return Error{range + "--num-disparities " + std::to_string(params.num_disparities) +
+                 " + --min-disparity " + std::to_string(params.min_disparity_px) +
+                 " must stay below the image width of " + std::to_string(size.width)};
+  if (double(size.area()) * params.num_disparities > kMaxCostVolume)
+    return Error{range + "--num-disparities " + std::to_string(params.num_disparities) + " at " +
+                 std::to_string(size.width) + "x" + std::to_string(size.height) +
+                 " needs more than 1 GiB of matching costs"};
   return params;
 }
 
 int run_stereo(const StereoOptions& opt) {
-  // imread logs its own warnings on stderr; the contract is one line of ours.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-
   if (!opt.out_path.empty()) {
+    if (Status s = check_output_path(opt.out_path); !s) return fail_bad_input(s.error().message);
     const std::string ext = lower_extension(opt.out_path);
     if (ext != ".ppm" && ext != ".ply")
       return fail_bad_input(opt.out_path + ": unknown cloud extension '" + ext +
                             "', expected .ppm (thesis format) or .ply");
   }
-  Expected<cv::Mat> left = read_image(opt.left_path, cv::IMREAD_COLOR);
+  if (Status s = check_rig_flags(opt); !s) return fail_bad_input(s.error().message);
+  // A calibration file is checked before any image is read; a rectified
+  // rig takes its size from the left image.
+  std::optional<StereoCalibration> calib;
+  std::optional<StereoParams> params;
+  if (!opt.rectified) {
+    Expected<StereoCalibration> loaded = load_stereo_calibration(opt.calib_path);
+    if (!loaded) return fail_bad_input(loaded.error().message);
+    auto p = params_of(opt, *loaded);
+    if (!p) return fail_bad_input(p.error().message);
+    calib = *loaded;
+    params = *p;
+  }
+  auto left = read_image(opt.left_path, ImageColor::Bgr);
   if (!left) return fail_bad_input(left.error().message);
   // The right image is only matched, so grey is all the pipeline needs.
-  Expected<cv::Mat> right = read_image(opt.right_path, cv::IMREAD_GRAYSCALE);
+  auto right = read_image(opt.right_path, ImageColor::Gray);
   if (!right) return fail_bad_input(right.error().message);
-  Expected<StereoCalibration> calib = rig_of(opt, left->size());
-  if (!calib) return fail_bad_input(calib.error().message);
-  auto params = params_of(opt, *calib);
-  if (!params) return fail_bad_input(params.error().message);
+  if (opt.rectified) {
+    Expected<StereoCalibration> rig = rectified_rig(opt, left->image.size());
+    if (!rig) return fail_bad_input(rig.error().message);
+    auto p = params_of(opt, *rig);
+    if (!p) return fail_bad_input(p.error().message);
+    calib = *rig;
+    params = *p;
+  }
   const std::string rig_name = opt.rectified ? std::string("--rectified") : opt.calib_path;
   const cv::Size expected = calib->image_size;
-  for (const auto& [path, image] : {std::pair{&opt.left_path, &*left}, {&opt.right_path, &*right}})
+  for (const auto& [path, image] :
+       {std::pair{&opt.left_path, &left->image}, {&opt.right_path, &right->image}})
     if (image->size() != expected)
       return fail_bad_input(*path + ": image is " + std::to_string(image->cols) + "x" +
                             std::to_string(image->rows) + ", but " + rig_name + " is for " +
@@ -134,22 +149,18 @@ int run_stereo(const StereoOptions& opt) {
   if (!pipeline.status())
     return fail_bad_input(rig_name + ": " + pipeline.status().error().message);
   StereoTimings t;
-  Expected<PointCloud> cloud = pipeline.compute(*left, *right, &t);
-  if (!cloud) {
-    std::fprintf(stderr, "nadir-cli: internal error: %s\n", cloud.error().message.c_str());
-    return kExitInternal;
-  }
+  Expected<PointCloud> cloud = pipeline.compute(left->image, right->image, &t);
+  if (!cloud) return fail_internal(cloud.error().message);
   cloud->time = utc_timestamp();
-  std::fprintf(stderr,
-               "stereo: %zu points, density %.1f %%, %s %d disparities from %d, depths kept "
-               "%.2f-%.2f m (--near-m/--far-m); rectify %.1f ms, disparity %.1f ms, reproject "
-               "%.1f ms, total %.1f ms\n",
-               cloud->points.size(), 100.0 * cloud->density(), opt.algorithm.c_str(),
-               params->num_disparities, params->min_disparity_px, params->min_depth_m,
-               params->max_depth_m, t.rectify_ms, t.disparity_ms, t.reproject_ms, t.total_ms);
   if (!opt.out_path.empty()) {
     if (Status s = save_cloud(opt.out_path, *cloud); !s) return fail_bad_input(s.error().message);
   }
+  std::printf(
+      "stereo: %zu points, density %.1f %%, %s %d disparities from %d, depths kept %.2f-%.2f m "
+      "(--near-m/--far-m); rectify %.1f ms, disparity %.1f ms, reproject %.1f ms, total %.1f ms\n",
+      cloud->points.size(), 100.0 * cloud->density(), opt.algorithm.c_str(),
+      params->num_disparities, params->min_disparity_px, params->min_depth_m, params->max_depth_m,
+      t.rectify_ms, t.disparity_ms, t.reproject_ms, t.total_ms);
   return kExitOk;
 }
 
@@ -165,22 +176,31 @@ const RegisterCommand kRegisterStereo{
       sub.add_flag("--rectified", opt->rectified,
                    "the pair is already rectified: give --focal-px and --baseline-m instead of "
                    "--calib");
-      sub.add_option("--focal-px", opt->focal_px, "--rectified: focal length, pixels");
-      sub.add_option("--baseline-m", opt->baseline_m, "--rectified: baseline, metres");
-      sub.add_option("--cx", opt->cx_px, "--rectified: principal point column (default centre)");
-      sub.add_option("--cy", opt->cy_px, "--rectified: principal point row (default centre)");
+      sub.add_option("--focal-px", opt->focal_px, "--rectified: focal length, pixels")
+          ->check(positive_up_to(1e6));
+      sub.add_option("--baseline-m", opt->baseline_m, "--rectified: baseline, metres")
+          ->check(positive_up_to(100));
+      sub.add_option("--cx", opt->cx_px, "--rectified: principal point column (default centre)")
+          ->check(finite_in(0, 1e6));
+      sub.add_option("--cy", opt->cy_px, "--rectified: principal point row (default centre)")
+          ->check(finite_in(0, 1e6));
       sub.add_option("--near-m", opt->near_m,
-                     "nearest depth to match, metres (with --far-m: sets the disparity range)");
-      sub.add_option("--far-m", opt->far_m, "farthest depth to match, metres");
+                     "nearest depth to match, metres (with --far-m: sets the disparity range)")
+          ->check(positive_up_to(1e4));
+      sub.add_option("--far-m", opt->far_m, "farthest depth to match, metres")
+          ->check(positive_up_to(1e4));
       sub.add_option("--out", opt->out_path, "write the cloud: .ppm (thesis format) or .ply");
       sub.add_option("--algorithm", opt->algorithm, "matcher: sgbm (default) or bm")
           ->transform(CLI::IsMember({"sgbm", "bm"}, CLI::ignore_case));
       sub.add_option("--num-disparities", opt->num_disparities,
-                     "disparity search width in pixels, a multiple of 16 (default 64)");
+                     "disparity search width in pixels, a multiple of 16 (default 64)")
+          ->check(integer_in(16, 1024));
       sub.add_option("--min-disparity", opt->min_disparity_px,
-                     "smallest disparity searched, pixels (default 0)");
+                     "smallest disparity searched, pixels (default 0)")
+          ->check(integer_in(0, 1024));
       sub.add_option("--block-size", opt->block_size,
-                     "matching window, odd pixels; 0 = 3 for sgbm, 15 for bm");
+                     "matching window, odd pixels; 0 = 3 for sgbm, 15 for bm")
+          ->check(integer_in(0, 255));
       return [opt] { return run_stereo(*opt); };
     }};
 

@@ -8,11 +8,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/analysis_io.h"
+#include "app/cli/buffered_report.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/flag_checks.h"
+#include "engine/common/printable_text.h"
+#include "engine/image/image_io.h"
 #include "engine/stereo/disparity_eval.h"
 #include "engine/stereo/stereo_settings.h"
 
@@ -31,29 +34,16 @@ double cpu_ms() {
   return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
 }
 
-// `flags` as cv::imread's; 8-bit grey or BGR out (an alpha channel dropped).
-Expected<cv::Mat> read_image(const std::string& path, int flags) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Error{path + ": no such file"};
-  cv::Mat image;
-  try {
-    image = cv::imread(path, flags);
-  } catch (const cv::Exception& e) {
-    return Error{path + ": cannot decode image: " + e.err};
-  }
-  if (image.empty()) return Error{path + ": not a readable image (PNG, JPEG, PPM, ...)"};
-  return image;
-}
-
+// As OpenCV's stereo_match sample reads them (IMREAD_UNCHANGED), so its
+// SGBM sees the channels it would: colour stays BGR, a grey file grey.
 Expected<cv::Mat> read_pair_image(const std::string& path) {
-  // As OpenCV's stereo_match sample reads them (IMREAD_UNCHANGED), so its
-  // SGBM sees the channels it would.
-  auto image = read_image(path, cv::IMREAD_UNCHANGED);
-  if (!image) return image;
-  if (image->depth() != CV_8U) return Error{path + ": expected an 8-bit image"};
-  if (image->channels() == 4) cv::cvtColor(*image, *image, cv::COLOR_BGRA2BGR);
-  if (image->channels() != 1 && image->channels() != 3)
-    return Error{path + ": expected a grey or colour image"};
+  auto decoded = read_image(path, ImageColor::Bgr);
+  if (!decoded) return decoded.error();
+  cv::Mat image = std::move(decoded->image);
+  std::vector<cv::Mat> bgr;
+  cv::split(image, bgr);
+  if (cv::norm(bgr[0], bgr[1], cv::NORM_INF) == 0 && cv::norm(bgr[0], bgr[2], cv::NORM_INF) == 0)
+    return bgr[0];
   return image;
 }
 
@@ -61,15 +51,14 @@ nlohmann::json scores_json(const DisparityScores& s) {
   return {{"bad1", s.bad1}, {"bad2", s.bad2}, {"mae_px", s.mae_px}, {"density", s.density}};
 }
 
-void print_row(const char* name, const DisparityScores& s, double ms) {
-  std::fprintf(stderr, "  %-34s %7.2f %7.2f %7.3f %9.1f %8.1f\n", name, 100 * s.bad1, 100 * s.bad2,
+void print_row(std::FILE* out, const char* name, const DisparityScores& s, double ms) {
+  std::fprintf(out, "  %-34s %7.2f %7.2f %7.3f %9.1f %8.1f\n", name, 100 * s.bad1, 100 * s.bad2,
                s.mae_px, 100 * s.density, ms);
 }
 
 int run_eval(const EvalOptions& o) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  if (!(o.gt_scale > 0 && o.gt_scale <= 1024))
-    return fail_bad_input("--gt-scale " + std::to_string(o.gt_scale) + ": must be in (0, 1024]");
+  if (Status s = check_output_paths({o.json_out}); !s) return fail_bad_input(s.error().message);
   auto settings = parse_stereo_settings(o.settings);
   if (!settings) return fail_bad_input("--settings: " + settings.error().message);
   auto left = read_pair_image(o.left_path);
@@ -78,8 +67,9 @@ int run_eval(const EvalOptions& o) {
   if (!right) return fail_bad_input(right.error().message);
   if (left->size() != right->size() || left->channels() != right->channels())
     return fail_bad_input(o.right_path + ": differs from " + o.left_path + " in size or channels");
-  auto gt = read_image(o.gt_path, cv::IMREAD_UNCHANGED);
-  if (!gt) return fail_bad_input(gt.error().message);
+  auto gt_file = read_image(o.gt_path, ImageColor::GrayKeepDepth);
+  if (!gt_file) return fail_bad_input(gt_file.error().message);
+  const cv::Mat* gt = &gt_file->image;
   if (Status s = check_ground_truth(*gt, left->size(), o.gt_path); !s)
     return fail_bad_input(s.error().message);
   const int num =
@@ -87,6 +77,15 @@ int run_eval(const EvalOptions& o) {
   if (num % 16 != 0 || num > 1024)
     return fail_bad_input("--num-disparities " + std::to_string(num) +
                           ": must be a positive multiple of 16, at most 1024");
+  if (num >= left->cols)
+    return fail_bad_input("--num-disparities " + std::to_string(num) +
+                          " must stay below the image width of " + std::to_string(left->cols));
+  // OpenCV's sample SGBM (MODE_SGBM) keeps a 16-bit cost per pixel and
+  // disparity: Aloe needs 0.32 G of them; refuse what would need over 1 GiB.
+  if (double(left->total()) * num > double(1u << 29))
+    return fail_bad_input("--num-disparities " + std::to_string(num) + " at " +
+                          std::to_string(left->cols) + "x" + std::to_string(left->rows) +
+                          " needs more than 1 GiB of matching costs");
 
   StereoParams params = settings->params;
   params.min_disparity_px = 0;
@@ -103,16 +102,20 @@ int run_eval(const EvalOptions& o) {
   auto opencv = score_disparity(opencv_disp, *gt, o.gt_scale);
   if (!nadir || !opencv) return fail_bad_input((nadir ? opencv : nadir).error().message);
 
-  std::fprintf(stderr,
+  // The table goes to stdout after the JSON is written, unless the JSON does.
+  BufferedReport report;
+  std::FILE* out = report.file();
+  std::fprintf(out,
                "stereo-eval: %s / %s, %dx%d; ground truth %s (disparity = value / %g), %ld "
                "pixels with ground truth; both matchers search %d disparities from 0\n",
-               o.left_path.c_str(), o.right_path.c_str(), left->cols, left->rows, o.gt_path.c_str(),
-               o.gt_scale, nadir->gt_pixels, num);
-  std::fprintf(stderr, "  %-34s %7s %7s %7s %9s %8s\n", "matcher", "bad1 %", "bad2 %", "mae px",
+               printable_text(o.left_path).c_str(), printable_text(o.right_path).c_str(),
+               left->cols, left->rows, printable_text(o.gt_path).c_str(), o.gt_scale,
+               nadir->gt_pixels, num);
+  std::fprintf(out, "  %-34s %7s %7s %7s %9s %8s\n", "matcher", "bad1 %", "bad2 %", "mae px",
                "density %", "cpu ms");
-  print_row(("nadir (" + o.settings + ")").c_str(), *nadir, nadir_ms);
-  print_row("OpenCV StereoSGBM, sample defaults", *opencv, opencv_ms);
-  std::fprintf(stderr,
+  print_row(out, ("nadir (" + printable_text(o.settings) + ")").c_str(), *nadir, nadir_ms);
+  print_row(out, "OpenCV StereoSGBM, sample defaults", *opencv, opencv_ms);
+  std::fprintf(out,
                "  bad1/bad2: matched pixels off by more than 1/2 px, as a share of all pixels "
                "with ground truth; density: their share with a match; nadir: %s\n",
                settings->spec.c_str());
@@ -121,6 +124,7 @@ int run_eval(const EvalOptions& o) {
                               {"opencv_sgbm", scores_json(*opencv)}};
     if (Status s = write_json(o.json_out, j); !s) return fail_bad_input(s.error().message);
   }
+  if (o.json_out != "-") report.print_to(stdout);
   return kExitOk;
 }
 
@@ -132,13 +136,15 @@ const RegisterCommand kRegisterStereoEval{
       sub.add_option("LEFT", o->left_path, "left (reference) image, rectified")->required();
       sub.add_option("RIGHT", o->right_path, "right image, rectified")->required();
       sub.add_option("--gt", o->gt_path,
-                     "ground-truth disparity of the left image (PNG, 0 = unknown)")
+                     "ground-truth disparity of the left image (8- or 16-bit PNG, 0 = unknown)")
           ->required();
       sub.add_option("--gt-scale", o->gt_scale,
                      "disparity = PNG value / K (1 for Middlebury 2005/2006 full size, e.g. 4 "
-                     "for 2003 quarter size; default 1)");
+                     "for 2003 quarter size; default 1)")
+          ->check(positive_up_to(1024));
       sub.add_option("--num-disparities", o->num_disparities,
-                     "search width for both matchers (default: covers the ground truth)");
+                     "search width for both matchers (default: covers the ground truth)")
+          ->check(integer_in(0, 1024));
       sub.add_option("--settings", o->settings,
                      "Nadir's matcher: chosen (default), before, or a spec like "
                      "'mode=3way;band=1;p2=32'");

@@ -94,8 +94,15 @@ StereoParams stereo_params_for_depth_range(const StereoCalibration& calib, doubl
     // Keep K1's focal length; the pipeline will report the calibration error.
   }
   const double fb = f_px * calib.baseline_m();
-  const int d_max = static_cast<int>(std::ceil(fb / std::max(near_m, 1e-6))) + 2;
-  const int d_min = far_m > 0 ? std::max(0, static_cast<int>(std::floor(fb / far_m)) - 2) : 0;
+  // Clamped before the cast (a near limit of a micrometre would overflow an
+  // int); validate_stereo_params and the callers refuse a range that large.
+  constexpr double kMaxDisparityPx = 1 << 20;
+  const int d_max =
+      static_cast<int>(std::min(kMaxDisparityPx, std::ceil(fb / std::max(near_m, 1e-6)))) + 2;
+  const int d_min =
+      far_m > 0
+          ? std::max(0, static_cast<int>(std::min(kMaxDisparityPx, std::floor(fb / far_m))) - 2)
+          : 0;
   base.min_disparity_px = d_min;
   base.num_disparities = std::max(16, (d_max - d_min + 15) / 16 * 16);
   base.min_depth_m = near_m;

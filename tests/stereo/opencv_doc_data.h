@@ -4,8 +4,11 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
+
+#include "engine/image/image_io.h"
 
 namespace nadir::testing {
 
@@ -33,6 +36,12 @@ inline std::vector<std::string> opencv_calibration_files() {
     files.push_back("right" + id + ".jpg");
   }
   return files;
+}
+
+// One file of the set, decoded as the commands decode it; empty if unreadable.
+inline cv::Mat read_opencv_doc_image(const std::string& name, ImageColor color = ImageColor::Bgr) {
+  auto decoded = read_image(std::string(opencv_doc_data_dir()) + "/" + name, color);
+  return decoded ? decoded->image : cv::Mat();
 }
 
 }  // namespace nadir::testing

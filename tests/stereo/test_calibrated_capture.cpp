@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/stereo/chessboard.h"
@@ -116,16 +115,19 @@ TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
   const std::string data = testing::opencv_doc_data_dir();
   // The calibration, written by the command a user runs.
   const fs::path rig = dir_ / "rig.yaml";
+  const fs::path figures = dir_ / "figures.json";
   const testing::CliRun cal =
       run("calibrate-stereo --list " + data + "/stereo_calib.xml --square-m 0.025 --out " +
-          rig.string() + " --json -");
+          rig.string() + " --json " + figures.string());
   ASSERT_EQ(cal.status, 0) << cal.err;
-  const nlohmann::json j = nlohmann::json::parse(cal.out);
-  EXPECT_EQ(j.size(), 5u) << cal.out;
+  EXPECT_EQ(cal.err, "") << "stderr is for errors";
+  const nlohmann::json j = nlohmann::json::parse(testing::slurp(figures));
+  EXPECT_EQ(j.size(), 5u) << j.dump();
   for (const char* key : {"rms_px", "baseline_m", "fx_px", "images_used", "epipolar_rms_px"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["images_used"], 13);
-  EXPECT_NE(cal.err.find("[13/13]"), std::string::npos) << "a progress line per pair";
+  EXPECT_NE(cal.out.find("[13/13]"), std::string::npos) << "a line per pair: " << cal.out;
+  EXPECT_NE(cal.out.find("epipolar error on the corners"), std::string::npos) << cal.out;
 
   auto calib = load_stereo_calibration(rig.string());
   ASSERT_TRUE(calib.ok()) << calib.error().message;
@@ -141,7 +143,7 @@ TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
     // Matched at the board's measured distance (+-20 %), as a user checking
     // the calibration would set the range.
     auto left_corners = find_chessboard_corners(
-        cv::imread(data + "/left" + id + ".jpg", cv::IMREAD_GRAYSCALE), {9, 6});
+        testing::read_opencv_doc_image("left" + id + ".jpg", ImageColor::Gray), {9, 6});
     ASSERT_TRUE(left_corners);
     const auto [near_m, far_m] = board_depth_range_m(*calib, left_corners->corners);
     CameraStereoOptions options;
@@ -178,8 +180,8 @@ TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
     const StereoParams smooth = stereo_params_for_depth_range(
         *calib, options.min_depth_m, options.max_depth_m, kChessboardMatcher);
     auto smooth_cloud = StereoPipeline(*calib, smooth)
-                            .compute(cv::imread(data + "/left" + id + ".jpg"),
-                                     cv::imread(data + "/right" + id + ".jpg"));
+                            .compute(testing::read_opencv_doc_image("left" + id + ".jpg"),
+                                     testing::read_opencv_doc_image("right" + id + ".jpg"));
     ASSERT_TRUE(smooth_cloud.ok());
     const Planarity s =
         board_planarity(*smooth_cloud, board_mask(corners->corners, {9, 6}, grey.size()));
@@ -213,13 +215,19 @@ TEST_F(CalibratedCapture, GlobPairsByWildcardPartAndReportsWhatIsNotUsed) {
   fs::copy_file(data + "/right.jpg", dir_ / "set" / "right_x.jpg");
   const std::string set = (dir_ / "set").string();
   const testing::CliRun r = run("calibrate-stereo --left '" + set + "/left*.jpg' --right '" + set +
-                                "/right*.jpg' --square-m 0.025 --json -");
+                                "/right*.jpg' --square-m 0.025 --json " + set + "/figures.json");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["images_used"], 3);
-  EXPECT_NE(r.err.find("left04.jpg has no partner image: not used"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("left_x.jpg: board NOT found"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("not used: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("[ 4/4]"), std::string::npos) << "a progress line per pair: " << r.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::slurp(set + "/figures.json"))["images_used"], 3);
+  EXPECT_NE(r.out.find("left04.jpg has no partner image: not used"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("left_x.jpg: board NOT found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not used: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[ 4/4]"), std::string::npos) << "a line per pair: " << r.out;
+  // With --json - stdout is the JSON alone.
+  const testing::CliRun json_only =
+      run("calibrate-stereo --left '" + set + "/left0[123].jpg' " + "--right '" + set +
+          "/right0[123].jpg' --square-m 0.025 --json -");
+  ASSERT_EQ(json_only.status, 0) << json_only.err;
+  EXPECT_EQ(nlohmann::json::parse(json_only.out)["images_used"], 3) << json_only.out;
 }
 
 TEST_F(CalibratedCapture, BadInputIsOneLineNamingWhatIsWrong) {
@@ -241,6 +249,9 @@ TEST_F(CalibratedCapture, BadInputIsOneLineNamingWhatIsWrong) {
       {"--list " + d + "/odd.xml --square-m 0.025", "alternate left and right"},
       {"--list " + d + "/odd.xml --board 9by6 --square-m 0.025", "--board '9by6'"},
       {"--list " + d + "/odd.xml --square-m -1", "--square-m"},
+      {"--list " + d + "/odd.xml --square-m nan", "--square-m"},
+      {"--list " + d + "/odd.xml --square-m 0.025 --outlier-factor inf", "--outlier-factor"},
+      {"--list " + d + "/odd.xml --square-m 0.025 --out " + d, "not a regular file"},
   };
   for (const Case& c : cases) {
     const testing::CliRun r = run("calibrate-stereo " + c.args);

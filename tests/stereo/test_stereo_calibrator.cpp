@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "engine/stereo/stereo_calibrator.h"
 #include "tests/stereo/opencv_doc_data.h"
@@ -120,9 +119,8 @@ TEST(Chessboard, ReversedRightListIsReordered) {
 std::vector<CalibrationView> detect_opencv_set(cv::Size& image_size) {
   std::vector<CalibrationView> views;
   for (const std::string& id : testing::opencv_calibration_ids()) {
-    const std::string dir = std::string(testing::opencv_doc_data_dir()) + "/";
-    const cv::Mat l = cv::imread(dir + "left" + id + ".jpg", cv::IMREAD_GRAYSCALE);
-    const cv::Mat r = cv::imread(dir + "right" + id + ".jpg", cv::IMREAD_GRAYSCALE);
+    const cv::Mat l = testing::read_opencv_doc_image("left" + id + ".jpg", ImageColor::Gray);
+    const cv::Mat r = testing::read_opencv_doc_image("right" + id + ".jpg", ImageColor::Gray);
     auto cl = find_chessboard_corners(l, {9, 6});
     auto cr = find_chessboard_corners(r, {9, 6});
     EXPECT_TRUE(cl && cr) << "board not found in pair " << id;

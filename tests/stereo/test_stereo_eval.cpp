@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "engine/image/image_io.h"
 #include "engine/stereo/disparity_eval.h"
 #include "tests/stereo/opencv_doc_data.h"
 #include "tests/stereo/synthetic_stereo.h"
@@ -43,8 +43,11 @@ TEST(AloeQuality, NoWorseThanOpenCvSgbmSampleDefaultsAtAHigherDensity) {
       !m.empty())
     GTEST_SKIP() << m;
   const std::string dir = std::string(testing::opencv_doc_data_dir()) + "/";
-  const cv::Mat l = cv::imread(dir + "aloeL.jpg"), r = cv::imread(dir + "aloeR.jpg");
-  const cv::Mat gt = cv::imread(dir + "aloeGT.png", cv::IMREAD_UNCHANGED);
+  auto lf = read_image(dir + "aloeL.jpg", ImageColor::Bgr);
+  auto rf = read_image(dir + "aloeR.jpg", ImageColor::Bgr);
+  auto gf = read_image(dir + "aloeGT.png", ImageColor::GrayKeepDepth);
+  ASSERT_TRUE(lf && rf && gf);
+  const cv::Mat &l = lf->image, &r = rf->image, &gt = gf->image;
   const int num = disparities_for_ground_truth(gt, 1.0);
   EXPECT_EQ(num, 224);  // ground truth up to 211 px
   StereoParams params;  // the mission's matcher settings, Aloe's disparity range
@@ -77,15 +80,16 @@ TEST_F(StereoEvalCli, PrintsBothMatchersScoresAsTheIssueSpecifies) {
   const testing::StereoPair pair =
       testing::render_layers(640, 480, {testing::textured_plane(1000, 0.1, 100.0 / 48, &texture)});
   cv::Mat gt(480, 640, CV_8U, cv::Scalar(4 * 48));  // --gt-scale 4
-  ASSERT_TRUE(cv::imwrite((dir_ / "l.png").string(), pair.left));
-  ASSERT_TRUE(cv::imwrite((dir_ / "r.png").string(), pair.right));
-  ASSERT_TRUE(cv::imwrite((dir_ / "gt.png").string(), gt));
+  ASSERT_TRUE(write_png((dir_ / "l.png").string(), pair.left).ok());
+  ASSERT_TRUE(write_png((dir_ / "r.png").string(), pair.right).ok());
+  ASSERT_TRUE(write_png((dir_ / "gt.png").string(), gt).ok());
   const std::string d = dir_.string() + "/";
-  const testing::CliRun run1 =
-      run("stereo-eval " + d + "l.png " + d + "r.png --gt " + d + "gt.png --gt-scale 4 --json -");
+  const testing::CliRun run1 = run("stereo-eval " + d + "l.png " + d + "r.png --gt " + d +
+                                   "gt.png --gt-scale 4 --json " + d + "scores.json");
   ASSERT_EQ(run1.status, 0) << run1.err;
-  const nlohmann::json j = nlohmann::json::parse(run1.out);
-  ASSERT_EQ(j.size(), 2u) << run1.out;
+  EXPECT_EQ(run1.err, "");
+  const nlohmann::json j = nlohmann::json::parse(testing::slurp(dir_ / "scores.json"));
+  ASSERT_EQ(j.size(), 2u) << j.dump();
   for (const char* matcher : {"nadir", "opencv_sgbm"}) {
     ASSERT_TRUE(j.contains(matcher)) << run1.out;
     EXPECT_EQ(j[matcher].size(), 4u);
@@ -94,14 +98,24 @@ TEST_F(StereoEvalCli, PrintsBothMatchersScoresAsTheIssueSpecifies) {
   }
   EXPECT_LT(j["nadir"]["bad2"].get<double>(), 0.01);
   EXPECT_GT(j["nadir"]["density"].get<double>(), j["opencv_sgbm"]["density"].get<double>());
-  EXPECT_NE(run1.err.find("OpenCV StereoSGBM, sample defaults"), std::string::npos);
+  EXPECT_NE(run1.out.find("OpenCV StereoSGBM, sample defaults"), std::string::npos) << run1.out;
+
+  // A 16-bit ground truth keeps its sub-pixel values: 48.25 px at scale 256.
+  ASSERT_TRUE(write_png(d + "gt16.png", cv::Mat(480, 640, CV_16U, cv::Scalar(48 * 256 + 64))).ok());
+  const testing::CliRun wide = run("stereo-eval " + d + "l.png " + d + "r.png --gt " + d +
+                                   "gt16.png --gt-scale 256 --json -");
+  ASSERT_EQ(wide.status, 0) << wide.err;
+  const nlohmann::json w = nlohmann::json::parse(wide.out);
+  EXPECT_NEAR(w["nadir"]["mae_px"].get<double>(), j["nadir"]["mae_px"].get<double>(), 0.3);
+  EXPECT_LT(w["nadir"]["bad2"].get<double>(), 0.01);
 
   // Bad input: one line naming the file.
   const testing::CliRun bad =
       run("stereo-eval " + d + "l.png " + d + "missing.png --gt " + d + "gt.png");
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("missing.png: no such file"), std::string::npos) << bad.err;
-  cv::imwrite((dir_ / "small.png").string(), cv::Mat(10, 10, CV_8U, cv::Scalar(1)));
+  EXPECT_NE(bad.err.find("missing.png: cannot open: No such file"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out, "");
+  ASSERT_TRUE(write_png((dir_ / "small.png").string(), cv::Mat(10, 10, CV_8U, cv::Scalar(1))).ok());
   const testing::CliRun size =
       run("stereo-eval " + d + "l.png " + d + "r.png --gt " + d + "small.png");
   EXPECT_EQ(size.status, 2);
@@ -113,9 +127,9 @@ TEST_F(StereoEvalCli, ExperimentStereoScoresTheBandAgainstTheSimulatorsTruth) {
   const testing::CliRun r =
       run("experiment-stereo --scenes mission_default --seeds 1 --held-out 2 --step 8 --settings "
           "before,chosen --aloe " +
-          dir_.string() + " --json -");
+          dir_.string() + " --json " + (dir_ / "stereo.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = nlohmann::json::parse(testing::slurp(dir_ / "stereo.json"));
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[0]["setting"], "before");
   EXPECT_EQ(j[1]["setting"], "chosen");
@@ -133,7 +147,8 @@ TEST_F(StereoEvalCli, ExperimentStereoScoresTheBandAgainstTheSimulatorsTruth) {
     EXPECT_LT(chosen["ground_gross"].get<double>(), before["ground_gross"].get<double>()) << set;
     EXPECT_GT(chosen["band_cable_recall"].get<double>(), 0.3) << set;
   }
-  EXPECT_NE(r.err.find("no Aloe pair"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("Aloe not measured: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("install opencv-doc"), std::string::npos) << r.out;
 }
 
 }  // namespace
