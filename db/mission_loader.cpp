@@ -46,6 +46,13 @@ ev::Telemetry telemetry_of(const TelemetryRecord& r) {
   t.vehicle.commanded_yaw_deg = r.commanded_yaw_deg;
   t.vehicle.link_ok = r.link_ok;
   t.vehicle.robot_on_ground = r.robot_on_ground;
+  t.vehicle.link.heartbeat_seen = r.heartbeat_age_s >= 0;
+  t.vehicle.link.heartbeat_age_s = r.heartbeat_age_s;
+  t.vehicle.link.message_rate_hz = r.message_rate_hz;
+  t.vehicle.link.loss_percent = r.loss_percent;
+  t.vehicle.link.guided = r.guided;
+  t.vehicle.link.armed = r.armed;
+  t.vehicle.link.mode = r.mode;
   return t;
 }
 

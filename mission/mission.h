@@ -93,6 +93,9 @@ class Mission final : public MissionControl {
   double now_s() const;
 
   void record_telemetry_if_due();
+  void record_link_events();
+  bool hold_for_link(double dt_s);
+  bool link_ready() const { return link_usable(vehicle_); }
   void start_capture(int index);
   void collect_capture();
   void command_rotation();
@@ -127,6 +130,11 @@ class Mission final : public MissionControl {
   double yaw_within_since_s_ = -1;
   bool yaw_timed_out_ = false;
   bool lower_timed_out_ = false;
+  // Commands a step owes the vehicle, sent once the link takes them.
+  bool yaw_commanded_ = false;
+  bool move_commanded_ = false;
+  int capture_pending_ = 0;  // a capture waiting for the link (its index)
+  bool holding_ = false;     // the link is lost: the step waits
   double last_track_request_s_ = -1e9;
   double last_detection_s_ = 0;
   double last_frame_archived_s_ = -1e9;

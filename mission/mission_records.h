@@ -76,6 +76,10 @@ struct TelemetryRecord {
   double commanded_yaw_deg = 0;
   bool link_ok = true;
   bool robot_on_ground = false;
+  // The link as the vehicle panel showed it.
+  std::string mode;  // "GUIDED", "SIMULATED", ...
+  bool guided = false, armed = false;
+  double heartbeat_age_s = -1, message_rate_hz = 0, loss_percent = 0;
 };
 
 // A nadir camera frame, as JPEG, kept a few times a second while tracking.
