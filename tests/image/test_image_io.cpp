@@ -96,6 +96,20 @@ TEST(ImageIo, SixteenBitGreyPngKeepsItsValues) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->image.at<std::uint8_t>(3, 0), 12000 >> 8);
   EXPECT_FALSE(encode_png(cv::Mat(2, 2, CV_32FC1)).ok());
+  // GrayKeepDepth keeps all 16 bits (sub-pixel ground-truth disparities).
+  auto wide = decode_image(*png, ImageColor::GrayKeepDepth, "mem");
+  ASSERT_TRUE(wide.ok()) << wide.error().message;
+  ASSERT_EQ(wide->image.type(), CV_16UC1);
+  EXPECT_EQ(cv::norm(wide->image, depth, cv::NORM_INF), 0);
+  // ... and reads an 8-bit file, PNG or JPEG, as 8-bit grey.
+  const cv::Mat grey(6, 8, CV_8UC1, cv::Scalar(77));
+  for (auto encoded : {encode_png(grey), encode_jpeg(grey)}) {
+    ASSERT_TRUE(encoded.ok());
+    auto narrow = decode_image(*encoded, ImageColor::GrayKeepDepth, "mem");
+    ASSERT_TRUE(narrow.ok()) << narrow.error().message;
+    EXPECT_EQ(narrow->image.type(), CV_8UC1);
+    EXPECT_NEAR(narrow->image.at<std::uint8_t>(2, 3), 77, 1);
+  }
 }
 
 TEST(ImageIo, OnlyRegularFilesAreRead) {
