@@ -1,11 +1,14 @@
 // ArchiveReader: read-only queries over the archive, and the hash-chain check.
 #include "db/archive_reader.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
 #include "db/archive_schema.h"
+#include "db/archive_verifier.h"
 #include "db/sqlite_connection.h"
 
 namespace nadir {
@@ -71,7 +74,15 @@ Expected<ArchiveReader> ArchiveReader::open(const std::string& path, int busy_ti
   if (!std::filesystem::exists(path, ec)) return Error{path + ": no such archive"};
   if (std::filesystem::is_directory(path, ec))
     return Error{path + ": is a directory, not an archive"};
-  auto db = SqliteConnection::open(path, {true, busy_timeout_ms});
+  // A WAL archive is read through its -shm file, which a reader must be
+  // able to create. In a directory nobody may write, no recorder can be
+  // writing (it could not create its -wal), so the file is read as immutable.
+  SqliteConnection::Settings settings{true, busy_timeout_ms, false};
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string dir_name = dir.empty() ? std::string(".") : dir.string();
+  if (::access(dir_name.c_str(), W_OK) != 0 && !std::filesystem::exists(path + "-wal", ec))
+    settings.immutable = true;
+  auto db = SqliteConnection::open(path, settings);
   if (!db) return db.error();
   auto impl = std::make_unique<Impl>();
   impl->db = std::move(*db);
@@ -311,7 +322,7 @@ Status ArchiveReader::Impl::verify_mission(std::int64_t mission_id, const std::s
                           data = s.column_text(7), prev = s.column_text(8),
                           stored = s.column_text(9);
         const auto fail = [&](std::string problem) {
-          report.first_break = ChainBreak{mission_id, id, seq, std::move(problem)};
+          report.first_break = ChainBreak{mission_id, "events", id, seq, std::move(problem)};
         };
         if (prev != expected_prev) {
           fail("prev_hash " + short_hash(prev) + " is not the hash of the previous event " +
@@ -332,17 +343,32 @@ Status ArchiveReader::Impl::verify_mission(std::int64_t mission_id, const std::s
   if (!st) return st;
   if (!report.first_break && head != expected_prev) {
     report.first_break = ChainBreak{
-        mission_id, 0, prev_seq,
+        mission_id, "missions", 0, prev_seq,
         "the mission's chain head " + short_hash(head) + " is not the hash of its last event " +
             short_hash(expected_prev) + ": events at the end were removed or the head altered"};
   }
   return Ok{};
 }
 
-Expected<ChainReport> ArchiveReader::verify_chain(std::optional<std::int64_t> mission_id) {
+Expected<ChainReport> ArchiveReader::verify_chain(std::optional<std::int64_t> mission_id,
+                                                  const std::string& key) {
   Impl& r = *impl_;
   SqliteTransaction tx(r.db);
   if (auto st = tx.begin(SqliteTransaction::Kind::Read); !st) return st.error();
+  auto damaged = integrity_problem(r.db);
+  if (!damaged) return damaged.error();
+  if (*damaged) {
+    ChainReport report;
+    ChainBreak b;
+    b.table = "";
+    b.problem = "PRAGMA integrity_check: " + **damaged;
+    report.first_break = b;
+    return report;
+  }
+  if (r.schema_version >= 3) return verify_archive_chain(r.db, ChainTagger(key), mission_id);
+  if (!key.empty())
+    return Error{path() + ": a schema " + std::to_string(r.schema_version) +
+                 " archive has no key; verify it without --key-file"};
   std::vector<std::pair<std::int64_t, std::string>> missions;
   auto st = r.for_each_row(
       mission_id ? "SELECT id, last_hash FROM missions WHERE id = ?1"
@@ -363,6 +389,7 @@ Expected<ChainReport> ArchiveReader::verify_chain(std::optional<std::int64_t> mi
     if (auto vs = r.verify_mission(id, head, report); !vs) return vs.error();
     if (report.first_break) break;
   }
+  report.rows_checked = report.events_checked;  // schema 2 chains its events only
   return report;
 }
 

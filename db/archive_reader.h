@@ -34,10 +34,15 @@ class ArchiveReader {
   // back with empty PNG and cloud vectors (for timelines and lists).
   // Unknown id: "mission 7 not found in PATH".
   Expected<ArchivedMission> load_mission(std::int64_t mission_id, bool with_blobs = true);
-  // Checks every event's hash and link (of one mission, or of all); the
-  // report names the first broken link. An Error only when the file cannot
-  // be read (or the mission does not exist).
-  Expected<ChainReport> verify_chain(std::optional<std::int64_t> mission_id = std::nullopt);
+  // Runs PRAGMA integrity_check, then checks the chain (of one mission, or
+  // of all): from schema 3 every row of every table, the missions' chain and
+  // the archive's seal (archive_chain.h); a schema 2 file, its events' chain.
+  // The report names the first mission and row that is wrong. `key`: the
+  // archive's HMAC key (the bytes of its key file), if it has one. An Error
+  // when the file cannot be read, the mission does not exist, or the key
+  // does not fit the archive.
+  Expected<ChainReport> verify_chain(std::optional<std::int64_t> mission_id = std::nullopt,
+                                     const std::string& key = {});
 
   const std::string& path() const;
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "db/archive_chain.h"
 #include "db/event_chain.h"
 
 namespace nadir {
@@ -184,7 +185,6 @@ UPDATE captures SET reference_camera_right_m = -0.5 * COALESCE((
   SELECT CASE WHEN json_valid(m.config_json)
               THEN json_extract(m.config_json, '$.scene.stereo.baseline_m') END
   FROM missions m WHERE m.id = captures.mission_id), 0);
-PRAGMA user_version = 3;
 )sql";
 
 struct Identity {
@@ -236,9 +236,16 @@ Status check_identity(const SqliteConnection& db, const Identity& id) {
   return Ok{};
 }
 
+Status migrate_v2_to_v3(SqliteConnection& db, const ChainTagger& tagger) {
+  if (auto st = db.exec(kMigrateV2ToV3); !st) return st;
+  if (auto st = add_archive_chain(db, tagger); !st) return st;
+  return db.exec("PRAGMA user_version = 3");
+}
+
 }  // namespace
 
-Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure) {
+Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure,
+                              const ChainTagger& tagger) {
   auto id = identify(db);
   if (!id) return id.error();
   const bool empty = id->user_version == 0 && id->table_count == 0 && id->application_id == 0;
@@ -271,7 +278,7 @@ Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()
     Status step =
         Error{db.path() + ": no migration from schema version " + std::to_string(version)};
     if (version == 1) step = migrate_v1_to_v2(db);
-    if (version == 2) step = db.exec(kMigrateV2ToV3);
+    if (version == 2) step = migrate_v2_to_v3(db, tagger);
     if (!step)
       return Error{step.error().message + " (migrating schema version " + std::to_string(version) +
                    " to " + std::to_string(version + 1) + ")"};

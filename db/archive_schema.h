@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "db/digest.h"
 #include "db/sqlite_connection.h"
 #include "engine/common/expected.h"
 
@@ -17,8 +18,11 @@ namespace nadir {
 //   2  the hash chain: events.prev_hash, events.hash, missions.last_hash
 //      (the migration computes the chain for the events a v1 file holds)
 //   3  typed events (the kind column names the event type; data_json has
-//      "v": 2), the telemetry and frames tables, and
-//      captures.reference_camera_right_m (migrated from the scene's baseline).
+//      "v": 2), the telemetry and frames tables,
+//      captures.reference_camera_right_m (migrated from the scene's baseline),
+//      and the chain over every row of every table (archive_chain.h: a hash
+//      column on every record table, missions.genesis_hash / chain_tip /
+//      chain_length, the archive_chain table; optionally keyed).
 //      Version 2 files are read as they are (their events are read by
 //      mission/legacy_events.h); they are migrated when opened for recording.
 inline constexpr int kArchiveSchemaVersion = 3;
@@ -34,7 +38,9 @@ inline constexpr std::int32_t kArchiveApplicationId = 0x4E414452;
 // foreign database or a newer schema without touching the file.
 // `configure` runs once the file is known to be empty or a Nadir archive,
 // before anything is written (the journal mode is set there).
-Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure);
+// `tagger` chains the rows already in an older file (with the recorder's key).
+Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure,
+                              const ChainTagger& tagger);
 
 // For a read-only reader: the file is a Nadir archive of a version it reads.
 // Returns that version.

@@ -46,8 +46,9 @@ std::string event_hash(const EventHashInput& event);
 
 // The result of ArchiveReader::verify_chain().
 struct ChainBreak {
-  std::int64_t mission_id = 0;
-  std::int64_t event_id = 0;  // events.id of the first bad row (0: the chain head)
+  std::int64_t mission_id = 0;   // 0: the archive as a whole (its seal, integrity_check)
+  std::string table = "events";  // the table of the first bad row
+  std::int64_t event_id = 0;     // that row's id (0: the mission's row or its seal)
   std::uint64_t seq = 0;
   std::string problem;  // what differs, in plain words
 };
@@ -55,6 +56,7 @@ struct ChainBreak {
 struct ChainReport {
   int missions_checked = 0;
   std::int64_t events_checked = 0;
+  std::int64_t rows_checked = 0;          // of every record table (schema 3 on)
   std::optional<ChainBreak> first_break;  // empty: every link holds
   bool ok() const { return !first_break.has_value(); }
 };

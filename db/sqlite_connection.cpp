@@ -1,16 +1,42 @@
 // RAII wrappers over the SQLite C API; every error names the database file.
 #include "db/sqlite_connection.h"
 
+#include <cctype>
+
 namespace nadir {
+
+namespace {
+
+// "file:" URI of a path, every byte but the unreserved ones percent-encoded
+// (a file name may hold '?', '#' or '%').
+std::string immutable_uri(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (const unsigned char c : path) {
+    if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
+      uri.push_back(static_cast<char>(c));
+    } else {
+      uri.push_back('%');
+      uri.push_back(hex[c >> 4]);
+      uri.push_back(hex[c & 0xf]);
+    }
+  }
+  return uri + "?immutable=1";
+}
+
+}  // namespace
 
 Expected<SqliteConnection> SqliteConnection::open(const std::string& path,
                                                   const Settings& settings) {
-  const int flags =
+  int flags =
       settings.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const bool immutable = settings.read_only && settings.immutable;
+  if (immutable) flags |= SQLITE_OPEN_URI;
   sqlite3* raw = nullptr;
   // FULLMUTEX: the store's connection is used by its writer thread and by
   // begin/end_mission on the caller's thread (serialised by the store too).
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
+  const std::string name = immutable ? immutable_uri(path) : path;
+  const int rc = sqlite3_open_v2(name.c_str(), &raw, flags | SQLITE_OPEN_FULLMUTEX, nullptr);
   SqliteConnection connection;
   connection.db_.reset(raw);
   connection.path_ = path;

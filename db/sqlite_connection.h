@@ -22,6 +22,10 @@ class SqliteConnection {
   struct Settings {
     bool read_only = false;
     int busy_timeout_ms = 5000;
+    // Read-only and nothing can change the file (it sits in a directory
+    // nobody may write, so no recorder can): opened with SQLite's
+    // immutable=1, which needs no -shm/-wal files next to it.
+    bool immutable = false;
   };
 
   // Opens (or, unless read-only, creates) the database file. Errors name the
@@ -85,6 +89,7 @@ class SqliteStatement {
   std::string column_text(int column) const;
   std::vector<std::uint8_t> column_blob(int column) const;
   bool column_is_null(int column) const;
+  sqlite3_stmt* raw() const { return stmt_.get(); }
 
  private:
   struct Finalizer {

@@ -16,13 +16,17 @@
 // last commits unless `synchronous_full` is set (each commit then waits for
 // fsync); it never corrupts the file.
 //
-// Failures. If a write fails (disk full, the file locked beyond the busy
-// timeout, a read-only file), the records stay queued in order, last_error()
-// says why, and the writer retries with backoff; nothing is dropped. The
-// queue is in memory and unbounded while the disk keeps failing.
+// Failures. If a write fails (disk full, an I/O error, the file locked beyond
+// the busy timeout, a read-only file), the records stay queued in order,
+// last_error() says why, and the writer retries with backoff; nothing is
+// dropped, and nothing is reported durable that is not. The queue is in
+// memory and unbounded while the disk keeps failing: the mission's driver
+// decides when to stop (write_failing_s()).
 //
-// One recording process per archive file; any number of ArchiveReaders
-// (read-only, other processes too) may read it while it records.
+// One recorder per archive file: open() takes the archive's lock
+// (archive_lock.h) and a second recorder, in this or another process, is
+// refused at once. Any number of ArchiveReaders (read-only, other processes
+// too) may read it while it records; they never take the lock.
 #pragma once
 
 #include <cstddef>
@@ -43,6 +47,13 @@ struct SqliteStoreOptions {
   double retry_max_s = 1.0;        // ...up to this
   double flush_timeout_s = 30;     // flush()
   double shutdown_timeout_s = 10;  // the destructor's flush before it gives up
+  // The archive's HMAC key (the bytes of a key file; empty: unkeyed). An
+  // archive is keyed or not from its creation; a recorder must bring the
+  // same key (see archive_chain.h).
+  std::string key;
+  // Fault injection: caps the file at this many pages (PRAGMA
+  // max_page_count), so a test sees the writes fail as on a full disk. 0: none.
+  std::int64_t max_page_count = 0;
 };
 
 class SqliteMissionStore final : public MissionStore {
@@ -90,6 +101,9 @@ class SqliteMissionStore final : public MissionStore {
   std::string last_error() const override;
 
   std::size_t queued_records() const;
+  // How long writes have been failing without a success in between, in
+  // seconds of wall time (0: the last write succeeded).
+  double write_failing_s() const;
   const std::string& path() const;
 
  private:

@@ -649,8 +649,20 @@ Status Mission::resume(const RecordedMission& recorded) {
     yaw_commanded_ = false;
     yaw_within_since_s_ = -1;
     yaw_timed_out_ = false;
-  } else if (!is_terminal(model_.state) && model_.state != MissionState::Idle &&
-             model_.state != MissionState::ChooseSite) {
+  } else if (model_.state == MissionState::ChooseSite) {
+    // Interrupted between the second analysis and the proposal, or between
+    // the proposal and the recommended choice: finish what the step began
+    // (else the archived analyses' site is lost and the step has no site).
+    bool proposed = false, chosen = false;
+    for (const MissionEvent& e : model_.log) {
+      proposed |= std::holds_alternative<ev::SiteProposed>(e.what);
+      chosen |= std::holds_alternative<ev::SiteChosen>(e.what);
+    }
+    if (!proposed && model_.capture(1) && model_.capture(2))
+      on_captures_complete();
+    else if (proposed && !chosen)
+      choose_recommended_site();
+  } else if (!is_terminal(model_.state) && model_.state != MissionState::Idle) {
     enter(model_.state);  // restart the step's work
   }
   return Ok{};

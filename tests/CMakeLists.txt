@@ -51,7 +51,7 @@ if(NADIR_FUZZ)
 endif()
 
 # These suites run the real binaries.
-foreach(t test_cli test_sim test_experiments test_mavlink test_mavlink_e2e)
+foreach(t test_cli test_sim test_experiments test_mavlink test_mavlink_e2e test_db)
   if(TARGET ${t})
     add_dependencies(${t} nadir-cli)
   endif()

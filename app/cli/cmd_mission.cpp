@@ -4,6 +4,7 @@
 // takes only as long as its rendering and analysis.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -16,9 +17,11 @@
 #include "app/cli/flag_checks.h"
 #include "app/cli/mission_summary.h"
 #include "db/archive_reader.h"
+#include "db/digest.h"
 #include "db/mission_loader.h"
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
+#include "mission/resume_point.h"
 #include "mission/sim/linked_sim.h"
 #include "mission/sim/sim_devices.h"
 #include "mission/sim/sim_mission_info.h"
@@ -40,6 +43,7 @@ struct MissionOptions {
   std::int64_t close_id = 0;   // end this mission as "interrupted"
   std::string vehicle;         // a MAVLink vehicle (udp://...) instead of the in-process one
   double link_wait_s = 30;
+  std::string key_file;  // the archive's HMAC key
   // With a vehicle behind a link, the mission clock follows the vehicle's:
   // how far it moved this tick (the default: a fixed tick, as fast as it goes).
   std::function<double(double tick_s)> tick_dt;
@@ -47,6 +51,26 @@ struct MissionOptions {
 };
 
 constexpr double kTickS = 0.1;
+// Writes failing this long (wall time; the store keeps retrying, nothing is
+// dropped) stop the mission: past it the archive no longer keeps up with
+// what the operator sees, and a full disk rarely frees itself.
+constexpr double kStopAfterFailingS = 3.0;
+
+// The recorder for a mission: the archive's lock taken (a second recorder is
+// refused at once), with its key if one is given.
+Expected<std::unique_ptr<SqliteMissionStore>> open_store(const std::string& archive,
+                                                         const MissionOptions& o) {
+  SqliteStoreOptions options;
+  options.shutdown_timeout_s = 2;  // past drive_mission's own flush: a failing disk
+  if (!o.key_file.empty()) {
+    auto key = read_key_file(o.key_file);
+    if (!key) return key.error();
+    options.key = std::move(key).value();
+  }
+  if (const char* pages = std::getenv("NADIR_TEST_ARCHIVE_MAX_PAGES"))
+    options.max_page_count = std::atoll(pages);  // fault injection: a full disk, for the tests
+  return SqliteMissionStore::open(archive, options);
+}
 
 void print_event(const MissionEvent& e) {
   if (e.text.empty()) return;  // bookkeeping (capture started, ...): the next line says it
@@ -111,6 +135,9 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
 
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive);
+bool archive_failing(const SqliteMissionStore& store, bool& warned);
+int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
+                   const std::string& archive);
 int run_linked_mission(const MissionOptions& o);
 int resume_mission(const MissionOptions& o);
 int close_interrupted(const MissionOptions& o);
@@ -132,7 +159,7 @@ int run_mission(const MissionOptions& o) {
   if (!sim) return fail_bad_input(sim.error().message);
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
   if (Status s = ensure_parent_directory(archive); !s) return fail_bad_input(s.error().message);
-  auto store = SqliteMissionStore::open(archive);
+  auto store = open_store(archive, o);
   if (!store) return fail_bad_input(store.error().message);
 
   ManualClock clock;
@@ -153,6 +180,7 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
   AutoOperator auto_operator(mission,
                              [devices](double f, double t) { devices->drive_robot(f, t); });
   std::size_t printed = 0;
+  bool warned = false;
   MissionState shown = MissionState::Aborted;
   while (!is_terminal(mission.model().state)) {
     for (; printed < mission.model().log.size(); ++printed)
@@ -175,14 +203,50 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
     }
     clock.advance(o.tick_dt ? o.tick_dt(kTickS) : kTickS);
     mission.update();
+    if (archive_failing(store, warned)) {
+      mission.abort("the archive cannot be written: " + store.last_error());
+      break;
+    }
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
-  if (Status s = store.flush(); !s)
-    std::fprintf(stderr, "nadir-cli: archive: %s\n", s.error().message.c_str());
-  const nlohmann::json summary = summary_json(mission, archive);
+  return finish_mission(mission, store, o, archive);
+}
+
+// Warns once when the archive's writes start failing; true once they have
+// failed for long enough that the mission must stop.
+bool archive_failing(const SqliteMissionStore& store, bool& warned) {
+  const std::string error = store.last_error();
+  if (error.empty()) return false;
+  if (!warned) {
+    std::fprintf(stderr, "nadir-cli: warning: archive writes failing: %s\n", error.c_str());
+    warned = true;
+  }
+  return store.write_failing_s() >= kStopAfterFailingS;
+}
+
+// The summary, and the exit code: 1 unless the mission completed and every
+// record of it is in the archive. A write failure is the last line.
+int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
+                   const std::string& archive) {
+  const Status flushed = store.flush_for(store.last_error().empty() ? 30.0 : 2.0);
+  nlohmann::json summary = summary_json(mission, archive);
+  if (!flushed) {
+    summary["outcome"] = "interrupted";
+    summary["archive_error"] = flushed.error().message;
+  }
   print_summary(summary);
   if (!o.json_out.empty())
     if (Status s = write_json(o.json_out, summary); !s) return fail_bad_input(s.error().message);
+  if (!flushed) {
+    std::fprintf(stderr,
+                 "nadir-cli: mission %lld stopped: the archive could not be written (%s); it "
+                 "holds the mission up to record %llu, in progress (nadir-cli mission --db %s "
+                 "--close-interrupted %lld once it can be written)\n",
+                 (long long)mission.mission_id(), store.last_error().c_str(),
+                 (unsigned long long)store.durable_sequence(), archive.c_str(),
+                 (long long)mission.mission_id());
+    return kExitInternal;
+  }
   return mission.model().state == MissionState::Done ? kExitOk : kExitInternal;
 }
 
@@ -201,7 +265,7 @@ int run_linked_mission(const MissionOptions& o) {
   if (!linked) return fail_bad_input(linked.error().message);
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
   if (Status s = ensure_parent_directory(archive); !s) return fail_bad_input(s.error().message);
-  auto store = SqliteMissionStore::open(archive);
+  auto store = open_store(archive, o);
   if (!store) return fail_bad_input(store.error().message);
   ManualClock clock;
   MissionConfig config;
@@ -241,23 +305,6 @@ MissionConfig config_of(const MissionModel& m, const MissionOptions& o) {
   return config;
 }
 
-// A restarted simulator starts at its initial yaw; a real UAV would still be
-// where the mission left it. Past the rotation, turn it back there first.
-void restore_vehicle_yaw(SimDevices& sim, const MissionModel& m, const MissionConfig& config) {
-  if (m.state == MissionState::Idle || m.state == MissionState::Capture1 ||
-      m.state == MissionState::Rotate || is_terminal(m.state))
-    return;
-  const double yaw_deg =
-      m.capture(2) ? m.capture(2)->capture.pose.yaw_deg : m.rotation_target_yaw_deg;
-  VehicleLink* vehicle = sim.devices().vehicle;
-  vehicle->command_yaw(yaw_deg);
-  for (double t = 0; t < 120; t += kTickS) {
-    const double error = std::remainder(vehicle->state().pose.yaw_deg - yaw_deg, 360.0);
-    if (std::abs(error) <= 0.5 * config.yaw_tolerance_deg) break;
-    vehicle->step(kTickS);
-  }
-}
-
 int resume_mission(const MissionOptions& o) {
   const std::string archive = o.db.empty() ? default_archive_path() : o.db;
   auto recorded = load_open_mission(archive, o.resume_id);
@@ -267,7 +314,7 @@ int resume_mission(const MissionOptions& o) {
   const MissionModel restored = final_model(*recorded);
   const MissionConfig config = config_of(restored, o);
 
-  auto store = SqliteMissionStore::open(archive);
+  auto store = open_store(archive, o);
   if (!store) return fail_bad_input(store.error().message);
   if (is_terminal(restored.state)) {
     // The recorder died between the last transition and closing the mission.
@@ -281,7 +328,9 @@ int resume_mission(const MissionOptions& o) {
 
   auto sim = SimDevices::create({recorded->info.scene, recorded->info.seed, false});
   if (!sim) return fail_bad_input(sim.error().message);
-  restore_vehicle_yaw(**sim, restored, config);
+  // A real UAV and robot would still be where the mission left them; the
+  // restarted simulator is put back there.
+  (*sim)->restore(resume_point(*recorded));
   ManualClock clock;
   Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
   std::fprintf(stderr, "Resuming mission %lld in %s at %.1f s\n", (long long)o.resume_id,
@@ -296,7 +345,7 @@ int close_interrupted(const MissionOptions& o) {
   auto recorded = load_open_mission(archive, o.close_id);
   if (!recorded) return fail_bad_input(recorded.error().message);
   const MissionModel last = final_model(*recorded);
-  auto store = SqliteMissionStore::open(archive);
+  auto store = open_store(archive, o);
   if (!store) return fail_bad_input(store.error().message);
   const std::string who = o.operator_option && o.operator_option->count() > 0
                               ? o.operator_name
@@ -344,6 +393,10 @@ const RegisterCommand kMission{
                      "fly a MAVLink 2 vehicle over UDP instead of the in-process one: "
                      "udp://HOST:PORT listens there (as QGroundControl on 14550); with --sim the "
                      "simulator's cameras render from the pose it reports (nadir-cli sim-vehicle)");
+      sub.add_option("--key-file", o->key_file,
+                     "key the archive's tamper evidence with this secret (HMAC-SHA-256; 16 "
+                     "bytes to 4 KiB); an archive created with a key needs it for every "
+                     "recording and for verify");
       sub.add_option("--link-wait-s", o->link_wait_s,
                      "with --vehicle: how long to wait for the vehicle's first heartbeat")
           ->capture_default_str()

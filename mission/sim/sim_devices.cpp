@@ -4,6 +4,7 @@
 // a local copy of the scene, posed from a vehicle link.
 #include "mission/sim/sim_devices.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "engine/sim/scene.h"
@@ -12,6 +13,23 @@
 
 namespace nadir {
 namespace {
+
+// The simulated UAV flown (before the mission resumes: no camera renders,
+// the robot stays stowed) to the archived position, yaw and tether.
+void fly_to(sim::World& w, const VehiclePoseRecord& p) {
+  w.uav.set_yaw(p.yaw_deg);
+  w.uav.command_position(p.east_m, p.north_m);
+  w.uav.command_tether(p.tether_m);
+  w.robot.stow();
+  for (double t = 0; t < 600; t += 0.1) {
+    const sim::UavPose now = w.uav.pose();
+    if (std::hypot(now.position_m.x() - p.east_m, now.position_m.y() - p.north_m) < 1e-3 &&
+        std::abs(w.uav.tether_m() - p.tether_m) < 1e-3)
+      break;
+    w.uav.step(0.1);
+  }
+  w.uav.set_yaw(p.yaw_deg);
+}
 
 class InProcessDevices : public SimDevices {
  public:
@@ -40,6 +58,25 @@ class InProcessDevices : public SimDevices {
   MissionDevices devices() override { return {vehicle_.get(), stereo_.get(), tracker_.get()}; }
   void drive_robot(double forward_m_s, double turn_deg_s) override {
     vehicle_->drive(forward_m_s, turn_deg_s);
+  }
+  void restore(const ResumePoint& point) override {
+    if (!point.has_vehicle) return;  // nothing moved yet
+    std::lock_guard lock(shared_.mutex);
+    sim::World& w = shared_.world;
+    const VehiclePoseRecord& p = point.vehicle.pose;
+    fly_to(w, p);
+    w.uav.command_yaw(point.vehicle.commanded_yaw_deg);
+    if (point.robot == RobotPlace::OnGround) {
+      const double east = point.robot_position_known ? point.robot_east_m : p.east_m;
+      const double north = point.robot_position_known ? point.robot_north_m : p.north_m;
+      w.robot.place(w.terrain, east, north, point.robot_heading_deg);
+    } else if (point.robot == RobotPlace::Hanging) {
+      sim::UavPose level = w.uav.pose();
+      level.roll_deg = level.pitch_deg = 0;
+      w.robot.hang(level, p.tether_m);
+    } else {
+      w.robot.stow();
+    }
   }
   std::string scene_json() const override {
     std::lock_guard lock(shared_.mutex);
@@ -102,6 +139,7 @@ class LinkedCameras : public SimDevices {
   void drive_robot(double forward_m_s, double turn_deg_s) override {
     if (remote_.drive) remote_.drive(forward_m_s, turn_deg_s);
   }
+  void restore(const ResumePoint&) override {}
   std::string scene_json() const override { return sim::scene_to_json(scene_.spec).dump(); }
 
  private:

@@ -16,6 +16,7 @@
 #include "engine/sim/world.h"
 #include "mission/mavlink/sim_robot_report.h"
 #include "mission/mission.h"
+#include "mission/resume_point.h"
 
 namespace nadir {
 
@@ -47,6 +48,11 @@ class SimDevices {
   // The operator's arrow keys (or a script): drive the robot once it is on
   // the ground. Speeds in m/s and deg/s (positive turns right).
   virtual void drive_robot(double forward_m_s, double turn_deg_s) = 0;
+  // Puts the simulated world back where a resumed mission last saw it (the
+  // UAV's position, yaw and tether; the robot stowed, hanging or on the
+  // ground where it was last detected). Cameras behind a remote vehicle
+  // have nothing to restore: the vehicle process kept its state.
+  virtual void restore(const ResumePoint& point) = 0;
   // The scene as JSON, for the mission's record.
   virtual std::string scene_json() const = 0;
 };

@@ -84,6 +84,10 @@ class RawDb {
     const std::string t = text(sql);
     return t.empty() ? 0 : std::stoll(t);
   }
+  double number(const std::string& sql) {
+    const std::string t = text(sql);
+    return t.empty() ? 0 : std::stod(t);
+  }
 
  private:
   sqlite3* db_ = nullptr;

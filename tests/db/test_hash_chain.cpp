@@ -2,6 +2,7 @@
 // when a row is altered, removed, re-hashed or cut off the end.
 #include <gtest/gtest.h>
 
+#include "db/archive_chain.h"
 #include "db/archive_reader.h"
 #include "db/event_chain.h"
 #include "db/sqlite_mission_store.h"
@@ -94,8 +95,15 @@ TEST(HashChain, DetectsARehashedRowAtTheNextLink) {
       raw.text("SELECT wall_time_utc FROM events WHERE id = " + std::to_string(id));
   const std::string data =
       raw.text("SELECT data_json FROM events WHERE id = " + std::to_string(id));
-  const std::string forged = event_hash(
-      {prev, 2, static_cast<std::uint64_t>(seq), 2.0, wall, "note", "Lower", "b2 forged", data});
+  // Schema 3's link of the row (archive_chain.h), unkeyed.
+  LinkEncoder link = record_link("events", prev, 2, seq);
+  link.add(2.0);
+  link.add_text(wall);
+  link.add_text("note");
+  link.add_text("Lower");
+  link.add_text("b2 forged");
+  link.add_text(data);
+  const std::string forged = ChainTagger().tag(link.bytes());
   ASSERT_EQ(raw.exec("UPDATE events SET text = 'b2 forged', hash = '" + forged +
                      "' WHERE id = " + std::to_string(id)),
             "");
@@ -103,7 +111,8 @@ TEST(HashChain, DetectsARehashedRowAtTheNextLink) {
   ASSERT_FALSE(report.ok());
   EXPECT_EQ(report.first_break->mission_id, 2);
   EXPECT_EQ(report.first_break->event_id, raw.integer("SELECT id FROM events WHERE text = 'b3'"));
-  EXPECT_TRUE(contains(report.first_break->problem, "prev_hash")) << report.first_break->problem;
+  EXPECT_TRUE(contains(report.first_break->problem, "removed or inserted"))
+      << report.first_break->problem;
 }
 
 TEST(HashChain, DetectsRemovedRows) {
