@@ -11,7 +11,7 @@ std::vector<const Alarm*> open_alarms(const AlarmList& alarms) {
   std::vector<const Alarm*> open = alarms.unacknowledged();
   std::stable_sort(open.begin(), open.end(), [](const Alarm* a, const Alarm* b) {
     if (a->severity != b->severity) return int(a->severity) < int(b->severity);
-    return a->raised_t_s < b->raised_t_s;
+    return a->last_raised_t_s > b->last_raised_t_s;
   });
   return open;
 }
@@ -31,6 +31,21 @@ int oldest_open_alarm(const AlarmList& alarms) {
   for (const Alarm* a : alarms.unacknowledged())
     if (!oldest || a->raised_t_s < oldest->raised_t_s) oldest = a;
   return oldest ? oldest->id : -1;
+}
+
+StripRows strip_rows(int open_count, int max_rows) {
+  if (open_count <= max_rows) return {open_count, 0};
+  // The last row says how many more there are.
+  return {max_rows - 1, open_count - (max_rows - 1)};
+}
+
+std::string blocking_tag(const Alarm& a, const MissionModel& m) {
+  if (!a.blocks_progress) return "";
+  if (m.site.overridden) return "  [overridden]";
+  if (is_terminal(m.state) ||
+      mission_step_number(m.state) > mission_step_number(MissionState::ChooseSite))
+    return "";
+  return "  [blocks the mission]";
 }
 
 std::string format_mission_time(double t_s) {

@@ -156,8 +156,14 @@ void CloudView3D::upload_planes(const CaptureOutcome& capture, CellColoring colo
     const Rgb color =
         int(i) == robot_cell ? kRobotCell : cell_color(capture.analysis, int(i), coloring);
     const float r = color.r / 255.0f, gr = color.g / 255.0f, b = color.b / 255.0f;
+    // A steep plane over its bounding box would stand as a tall shard over
+    // its neighbours: its corners stay within half the cell's size in depth
+    // of the points' centroid.
+    const double half = 0.5 * std::max(c.x_max_m - c.x_min_m, c.y_max_m - c.y_min_m);
     auto corner = [&](double x, double y) {
-      return Vertex{float(x), float(y), float(c.a * x + c.b * y + c.c), r, gr, b};
+      const double z =
+          std::clamp(c.a * x + c.b * y + c.c, c.centroid_z_m - half, c.centroid_z_m + half);
+      return Vertex{float(x), float(y), float(z), r, gr, b};
     };
     const Vertex v00 = corner(c.x_min_m, c.y_min_m), v10 = corner(c.x_max_m, c.y_min_m);
     const Vertex v01 = corner(c.x_min_m, c.y_max_m), v11 = corner(c.x_max_m, c.y_max_m);
@@ -239,8 +245,8 @@ void CloudView3D::render(int w, int h, const ViewSettings& s) {
   dirty_ = false;
 }
 
-void CloudView3D::draw(const CaptureOutcome* capture, int robot_cell, float width, float height,
-                       const ViewSettings& s) {
+void CloudView3D::draw(const CaptureOutcome* capture, int site_cell, int robot_cell, float width,
+                       float height, const ViewSettings& s) {
   hovered_ = false;
   const int w = std::max(16, int(width)), h = std::max(16, int(height));
   if (!capture) {
@@ -285,6 +291,7 @@ void CloudView3D::draw(const CaptureOutcome* capture, int robot_cell, float widt
                 s.cables ? "cables (P)" : "cables off (P)", cell_coloring_name(s.coloring));
   ImGui::GetWindowDrawList()->AddText({origin.x + 6, origin.y + 4}, IM_COL32(255, 255, 255, 230),
                                       caption);
+  draw_markers(*capture, site_cell, robot_cell, origin.x, origin.y, float(w), float(h), s);
 }
 
 }  // namespace nadir::ui

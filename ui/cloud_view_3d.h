@@ -1,7 +1,9 @@
 // CloudView3D: the point cloud (GL_POINTS) and its best-fit planes (B),
 // coloured F1-F5, with the cables (P), rendered into a framebuffer shown as
-// an ImGui image. Re-renders only when the view or the data changes, which
-// keeps the console fast under software OpenGL.
+// an ImGui image, with labelled markers (site, robot, UAV, cables), axes
+// and a legend drawn over it. Steep cells are drawn no taller than they are
+// wide, so they do not hide their neighbours. Re-renders only when the view or the data changes,
+// which keeps the console fast under software OpenGL.
 #pragma once
 
 #include <cstddef>
@@ -22,7 +24,8 @@ class CloudView3D {
 
   // Draws into the current ImGui window at the cursor, `size` pixels;
   // handles the mouse (orbit, pan, wheel zoom) over it.
-  void draw(const CaptureOutcome* capture, int robot_cell, float width, float height,
+  // site_cell, robot_cell: grid indices (-1: none) marked and labelled.
+  void draw(const CaptureOutcome* capture, int site_cell, int robot_cell, float width, float height,
             const ViewSettings& settings);
   OrbitCamera& camera() { return camera_; }
   void reset_view();  // key 0
@@ -37,6 +40,10 @@ class CloudView3D {
   void upload_planes(const CaptureOutcome& capture, CellColoring coloring, int robot_cell);
   void render(int width, int height, const ViewSettings& settings);
   void ensure_target(int width, int height);
+  // Labelled markers over the rendered image: site, robot, UAV, cables,
+  // axes, and the legend (cloud_markers.cpp).
+  void draw_markers(const CaptureOutcome& capture, int site_cell, int robot_cell, float x0,
+                    float y0, float width, float height, const ViewSettings& settings);
 
   OrbitCamera camera_;
   bool hovered_ = false;

@@ -4,7 +4,10 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <cmath>
+
 #include "ui/alarm_strip_model.h"
+#include "ui/confirm_policy.h"
 #include "ui/layout.h"
 
 namespace nadir::ui {
@@ -26,7 +29,7 @@ void Console::apply(Action a) {
   };
   switch (a) {
     case Action::Primary:
-      MissionPanel::primary(mission_);
+      mission_panel_.primary(mission_);
       break;
     case Action::AckOldest: {
       const int id = oldest_open_alarm(mission_.model().alarms);
@@ -45,7 +48,11 @@ void Console::apply(Action a) {
       mission_panel_.close_dialogs();
       break;
     case Action::Quit:
-      quit_ = true;
+      // A live mission that has started asks first (quit_dialog.h).
+      if (quit_needs_confirmation(mission_.model(), mission_.live()))
+        quit_dialog_.open();
+      else
+        quit_ = true;
       break;
     case Action::View2D:
       settings_.mode = SceneMode::Image2D;
@@ -124,8 +131,8 @@ void Console::apply(Action a) {
 
 void Console::handle_keys(std::span<const KeyPress> keys) {
   const ImGuiIO& io = ImGui::GetIO();
-  // A text field (abort or override reason) owns the keyboard.
-  if (io.WantTextInput || mission_panel_.dialog_open()) {
+  // A dialog or a text field (abort or override reason) owns the keyboard.
+  if (io.WantTextInput || mission_panel_.dialog_open() || quit_dialog_.is_open()) {
     if (setup_.drive_robot && (drive_forward_ != 0 || drive_turn_ != 0)) {
       setup_.drive_robot(0, 0);  // a held arrow must not keep the robot going
       drive_forward_ = drive_turn_ = 0;
@@ -153,24 +160,48 @@ void Console::drive() {
   }
 }
 
+PanelKeys Console::panel_keys(std::span<const KeyPress> keys) const {
+  PanelKeys out;
+  for (const KeyPress& k : keys) {
+    const bool enter = k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER;
+    out.enter.pressed |= enter && !k.repeat;
+    out.escape |= k.key == GLFW_KEY_ESCAPE && !k.repeat;
+  }
+  out.enter.down = ImGui::IsKeyDown(GLFW_KEY_ENTER) || ImGui::IsKeyDown(GLFW_KEY_KP_ENTER);
+  return out;
+}
+
 void Console::frame(double now_s, std::span<const KeyPress> keys) {
   fps_.frame(now_s);
   if (setup_.replay && last_frame_s_ >= 0) setup_.replay->advance(now_s - last_frame_s_);
   last_frame_s_ = now_s;
+  const PanelKeys pk = panel_keys(keys);
+  // Esc closes a dialog even while its text field has the keyboard.
+  if (pk.escape) mission_panel_.close_dialogs();
   handle_keys(keys);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const Layout l =
-      compute_layout(display.x, display.y, AlarmStrip::desired_height(mission_.model(), settings_),
-                     setup_.replay ? ReplayBar::kHeight : 0);
+  Layout l = compute_layout(display.x, display.y, AlarmStrip::height(),
+                            setup_.replay ? ReplayBar::kHeight : 0);
+  Rect events = l.mission;
+  if (setup_.replay) {
+    // Replay: the events list under the (read-only) step list.
+    l.mission.h = std::floor(l.mission.h * 0.5f);
+    events.y += l.mission.h;
+    events.h -= l.mission.h;
+  }
   alarms_.draw(mission_, l.alarms, settings_);
-  mission_panel_.draw(mission_, l.mission);
+  mission_panel_.draw(mission_, l.mission, pk);
   vehicle_panel_.draw(mission_.model(), l.vehicle);
   scene_.draw(mission_, l.scene, settings_);
   tracking_.draw(mission_.model(), l.tracking);
-  if (setup_.replay) replay_bar_.draw(*setup_.replay, setup_.archive_path, l.replay);
+  if (setup_.replay) {
+    replay_events_.draw(*setup_.replay, events);
+    replay_bar_.draw(*setup_.replay, setup_.archive_path, l.replay);
+  }
   status_.draw(mission_, setup_.archive_path, fps_.fps(), l.status);
   settings_panel_.draw(mission_, &settings_open_, display.x, display.y);
   help_.draw(settings_.help, display.x, display.y);
+  if (quit_dialog_.draw(mission_, pk)) quit_ = true;
 }
 
 }  // namespace nadir::ui

@@ -14,7 +14,9 @@
 #include "ui/help_overlay.h"
 #include "ui/key_bindings.h"
 #include "ui/mission_panel.h"
+#include "ui/quit_dialog.h"
 #include "ui/replay_bar.h"
+#include "ui/replay_events.h"
 #include "ui/scene_view.h"
 #include "ui/settings_panel.h"
 #include "ui/status_bar.h"
@@ -42,11 +44,14 @@ class Console {
   // release within one frame (a quick tap, xdotool) would be lost.
   struct KeyPress {
     int key;
-    int mods;  // GLFW_MOD_*
+    int mods;             // GLFW_MOD_*
+    bool repeat = false;  // a held key's auto-repeat, not a new press
   };
   // Keys, then every view. `now_s` is a monotonic time for the FPS.
   void frame(double now_s, std::span<const KeyPress> keys);
   bool quit_requested() const { return quit_; }
+  // The window's close button: asks as Ctrl+Q does.
+  void request_quit() { apply(Action::Quit); }
   // "Nadir - ChooseSite - mission 3": scripts find the window and its step by it.
   std::string window_title() const;
   // What a key does in the console (also for tests of the dispatch).
@@ -58,6 +63,7 @@ class Console {
 
  private:
   void handle_keys(std::span<const KeyPress> keys);
+  PanelKeys panel_keys(std::span<const KeyPress> keys) const;
   void drive();
 
   MissionControl& mission_;
@@ -70,12 +76,14 @@ class Console {
 
   AlarmStrip alarms_;
   MissionPanel mission_panel_;
+  QuitDialog quit_dialog_;
   VehiclePanel vehicle_panel_;
   SceneView scene_;
   TrackingPanel tracking_;
   HelpOverlay help_;
   StatusBar status_;
   ReplayBar replay_bar_;
+  ReplayEvents replay_events_;
   SettingsPanel settings_panel_;
   bool settings_open_ = false;
 };

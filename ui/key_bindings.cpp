@@ -7,14 +7,15 @@ namespace nadir::ui {
 namespace {
 
 constexpr KeyBinding kBindings[] = {
-    {GLFW_KEY_ENTER, false, Action::Primary, "Enter", "primary action of the step"},
+    {GLFW_KEY_ENTER, false, Action::Primary, "Enter",
+     "primary action of the step; to lower or finish, hold it 1 s"},
     {GLFW_KEY_KP_ENTER, false, Action::Primary, "", ""},
     {GLFW_KEY_K, false, Action::AckOldest, "K", "acknowledge the oldest open alarm"},
     {GLFW_KEY_K, true, Action::AckAll, "Ctrl+K", "acknowledge all open alarms"},
     {GLFW_KEY_SLASH, false, Action::Help, "? or H", "this help"},
     {GLFW_KEY_H, false, Action::Help, "", ""},
     {GLFW_KEY_ESCAPE, false, Action::Close, "Esc", "close help or a dialog"},
-    {GLFW_KEY_Q, true, Action::Quit, "Ctrl+Q", "quit (the archive keeps the mission)"},
+    {GLFW_KEY_Q, true, Action::Quit, "Ctrl+Q", "quit (asks during a mission: it is aborted)"},
     {GLFW_KEY_2, false, Action::View2D, "2", "2D image with the analysis overlay"},
     {GLFW_KEY_3, false, Action::View3D, "3", "3D point cloud"},
     {GLFW_KEY_5, false, Action::ViewBoth, "5", "2D and 3D side by side"},
@@ -44,13 +45,17 @@ constexpr KeyBinding kBindings[] = {
 };
 
 constexpr HelpLine kExtra[] = {
-    {"Arrows (held)", "drive the robot (simulation, Track step)"},
+    {"Up / Down (held)", "drive the robot forward / back along its heading, 0.3 m/s"},
+    {"Left / Right (held)", "turn the robot on the spot, 45 deg/s (simulation, Track step)"},
+    {"White arrow", "on the maps: the robot's course over the ground (from its track)"},
+    {"Hold a button", "Lower, Override, Finish, Abort, Quit: hold 1 s (or hold Enter)"},
     {"Mouse over 2D", "cell numbers: slope, neighbour angle, points, area, safe moves"},
     {"Click in 2D", "choose that cell as the site (Choose site step)"},
     {"Left drag in 3D", "orbit"},
     {"Right drag in 3D", "pan"},
     {"Wheel in 3D", "zoom"},
     {"Click an alarm", "acknowledge it"},
+    {"Click an event", "replay: go to it in the events list"},
     {"Drag the timeline", "replay: scrub to a moment"},
 };
 

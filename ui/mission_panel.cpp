@@ -1,36 +1,28 @@
-// Draws the mission's guidance; every command goes to Mission, which checks it.
+// Draws the mission's guidance and its actions; every command goes to
+// Mission, which checks it. The action area has a fixed height at the foot
+// of the panel, so no button moves when the step changes.
 #include "ui/mission_panel.h"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <cmath>
 
-#include "mission/site_checks.h"
 #include "mission/step_guidance.h"
+#include "ui/confirm_policy.h"
 #include "ui/step_list.h"
 #include "ui/style.h"
 
 namespace nadir::ui {
 namespace {
 
+constexpr float kPrimaryH = 40, kSecondaryH = 28, kNoteLines = 2;
+
 const char* spinner(double t_s) {
   static const char* frames[] = {"|", "/", "-", "\\"};
   return frames[int(std::fmod(t_s * 8, 4.0))];
 }
 
-}  // namespace
-
-bool MissionPanel::primary(MissionControl& mission) {
-  const StepGuidance g = step_guidance(mission.model());
-  return !g.primary_label.empty() && g.primary_enabled && mission.confirm();
-}
-
-void MissionPanel::close_dialogs() { abort_open_ = override_open_ = false; }
-
-void MissionPanel::draw(MissionControl& mission, const Rect& r) {
-  begin_panel("Mission", r);
-  const MissionModel& m = mission.model();
+void draw_steps(const MissionModel& m) {
   for (const StepItem& s : step_list(m)) {
     switch (s.status) {
       case StepStatus::Done:
@@ -53,6 +45,54 @@ void MissionPanel::draw(MissionControl& mission, const Rect& r) {
       }
     }
   }
+}
+
+// The held primary's label: what it does, in the operator's words.
+std::string hold_label(const MissionModel& m, const StepGuidance& g) {
+  if (m.state == MissionState::ChooseSite) return "accept site and lower  [Enter]";
+  if (m.state == MissionState::Track) return "finish mission  [Enter]";
+  return g.primary_label + "  [Enter]";
+}
+
+}  // namespace
+
+bool MissionPanel::primary(MissionControl& mission) {
+  const MissionModel& m = mission.model();
+  const StepGuidance g = step_guidance(m);
+  if (g.primary_label.empty() || !g.primary_enabled) return false;
+  if (primary_needs_hold(m)) {
+    hold_hint_until_s_ = ImGui::GetTime() + 3;
+    return false;
+  }
+  return mission.confirm();
+}
+
+void MissionPanel::draw(MissionControl& mission, const Rect& r, const PanelKeys& keys) {
+  begin_panel("Mission", r);
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const float spacing = ImGui::GetStyle().ItemSpacing.y;
+  const float actions_h = mission.live() ? kNoteLines * line + kPrimaryH + 2 * kSecondaryH +
+                                               4 * spacing + ImGui::GetStyle().WindowPadding.y
+                                         : 2 * line;
+  // The guidance scrolls in its own region; the actions stay where they are.
+  ImGui::BeginChild("guidance", {0, -actions_h}, false);
+  draw_guidance(mission);
+  ImGui::EndChild();
+  if (!mission.live()) {
+    ImGui::TextColored(kDimText, "Replay: read-only, as the operator saw it.");
+    ImGui::End();
+    return;
+  }
+  draw_actions(mission, keys);
+  draw_abort_dialog(mission, keys);
+  draw_override_dialog(mission, keys);
+  close_requested_ = false;
+  ImGui::End();
+}
+
+void MissionPanel::draw_guidance(MissionControl& mission) {
+  const MissionModel& m = mission.model();
+  draw_steps(m);
   ImGui::Separator();
   const StepGuidance g =
       step_guidance(m, mission.live() ? GuidanceMode::Live : GuidanceMode::Replay);
@@ -64,81 +104,56 @@ void MissionPanel::draw(MissionControl& mission, const Rect& r) {
   for (const std::string& b : g.blocking) ImGui::TextColored(kAmberText, "Blocked: %s", b.c_str());
   if (!g.next.empty()) ImGui::TextColored(kDimText, "next: %s", g.next.c_str());
   ImGui::PopTextWrapPos();
-  ImGui::Spacing();
-
-  if (!mission.live()) {
-    ImGui::TextColored(kDimText, "Replay: read-only, as the operator saw it.");
-    ImGui::End();
-    return;
-  }
-  const float w = ImGui::GetContentRegionAvail().x;
-  if (!g.primary_label.empty()) {
-    ImGui::BeginDisabled(!g.primary_enabled);
-    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.16f, 0.45f, 0.22f, 1));
-    if (ImGui::Button((g.primary_label + "  [Enter]").c_str(), {w, 38})) mission.confirm();
-    ImGui::PopStyleColor();
-    ImGui::EndDisabled();
-  }
-  if (m.state == MissionState::ChooseSite && !g.blocking.empty() && m.site.row >= 0) {
-    if (ImGui::Button("Override with a reason...", {w, 0})) open_override_ = true;
-  }
-  if (!is_terminal(m.state)) {
-    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.55f, 0.12f, 0.12f, 1));
-    if (ImGui::Button("Abort mission...", {w, 0})) open_abort_ = true;
-    ImGui::PopStyleColor();
-  }
-  draw_dialogs(mission);
-  ImGui::End();
 }
 
-void MissionPanel::draw_dialogs(MissionControl& mission) {
-  if (open_abort_) {
-    ImGui::OpenPopup("Abort mission?");
-    abort_reason_.clear();
-    open_abort_ = false;
+void MissionPanel::draw_actions(MissionControl& mission, const PanelKeys& keys) {
+  const MissionModel& m = mission.model();
+  const StepGuidance g = step_guidance(m);
+  const float w = ImGui::GetContentRegionAvail().x;
+  const bool has_primary = !g.primary_label.empty();
+  const bool hold = has_primary && primary_needs_hold(m);
+  if (m.state != drawn_state_) primary_hold_ = HoldButton{};
+  drawn_state_ = m.state;
+  // The note lines: what the hold will do despite warnings, or how to confirm.
+  const ImVec2 note_at = ImGui::GetCursorPos();
+  ImGui::PushTextWrapPos(0);
+  if (m.state == MissionState::Track) {
+    const auto warnings = finish_warnings(m);
+    std::string text;
+    for (const std::string& s : warnings) text += (text.empty() ? "" : "; ") + s;
+    if (!text.empty()) ImGui::TextColored(kAmberText, "Finish now? %s.", text.c_str());
   }
-  if (open_override_) {
-    ImGui::OpenPopup("Override the site checks?");
-    override_reason_.clear();
-    open_override_ = false;
-  }
-  abort_open_ =
-      ImGui::BeginPopupModal("Abort mission?", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  if (abort_open_) {
-    ImGui::TextUnformatted("The robot stays where it is; the archive keeps every step.");
-    ImGui::TextUnformatted("Reason (stored with the abort):");
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool entered =
-        ImGui::InputText("##reason", &abort_reason_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Abort mission") || (entered && !abort_reason_.empty())) {
-      mission.abort(abort_reason_.empty() ? "no reason given" : abort_reason_);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-  override_open_ = ImGui::BeginPopupModal("Override the site checks?", nullptr,
-                                          ImGuiWindowFlags_AlwaysAutoResize);
-  if (override_open_) {
-    for (const std::string& b : site_blockers(mission.model()))
-      ImGui::TextColored(kAmberText, "- %s", b.c_str());
-    ImGui::TextUnformatted("Reason (required, stored with the override):");
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool entered =
-        ImGui::InputText("##override", &override_reason_, ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::BeginDisabled(override_reason_.empty());
-    if (ImGui::Button("Override and lower") || (entered && !override_reason_.empty())) {
-      mission.override_site(override_reason_);
-      ImGui::CloseCurrentPopup();
-    }
+  if (hold && ImGui::GetTime() < hold_hint_until_s_)
+    ImGui::TextColored(kAmberText, "Hold Enter or the button for 1 s to confirm.");
+  ImGui::PopTextWrapPos();
+  ImGui::SetCursorPos({note_at.x, note_at.y + kNoteLines * ImGui::GetTextLineHeightWithSpacing()});
+
+  // 1. The primary action, always here (greyed when the step has none).
+  if (hold) {
+    if (primary_hold_.draw("primary", hold_label(m, g), {w, kPrimaryH}, IM_COL32(40, 150, 70, 255),
+                           g.primary_enabled && !dialog_open(), keys.enter))
+      mission.confirm();
+  } else {
+    ImGui::BeginDisabled(!has_primary || !g.primary_enabled);
+    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.16f, 0.45f, 0.22f, 1));
+    const std::string label = has_primary ? g.primary_label + "  [Enter]" : "(no action now)";
+    if (ImGui::Button(label.c_str(), {w, kPrimaryH})) mission.confirm();
+    ImGui::PopStyleColor();
     ImGui::EndDisabled();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
   }
+  // 2. Override, only while a blocked site is chosen; its place stays empty otherwise.
+  if (m.state == MissionState::ChooseSite && !g.blocking.empty() && m.site.row >= 0) {
+    if (ImGui::Button("Override the checks with a reason...", {w, kSecondaryH}))
+      open_override_ = true;
+  } else {
+    ImGui::Dummy({w, kSecondaryH});
+  }
+  // 3. Abort, always at the foot of the panel.
+  ImGui::BeginDisabled(is_terminal(m.state));
+  ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.55f, 0.12f, 0.12f, 1));
+  if (ImGui::Button("Abort mission...", {w, kSecondaryH})) open_abort_ = true;
+  ImGui::PopStyleColor();
+  ImGui::EndDisabled();
 }
 
 }  // namespace nadir::ui

@@ -24,6 +24,7 @@ class OrbitCamera {
   double pitch_deg() const { return pitch_deg_; }
   double roll_deg() const { return roll_deg_; }
   double distance_m() const { return distance_m_; }
+  const double* target() const { return target_; }  // x, y, z
   // Changes whenever the view does (the 3D view re-renders only then).
   unsigned version() const { return version_; }
 

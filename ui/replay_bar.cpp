@@ -13,6 +13,7 @@
 #include "db/mission_loader.h"
 #include "report/report_export.h"
 #include "ui/alarm_strip_model.h"
+#include "ui/replay_events.h"
 #include "ui/style.h"
 
 namespace nadir::ui {
@@ -103,9 +104,15 @@ void ReplayBar::draw_controls(ReplayPlayer& player, const std::string& archive_p
   }
   ImGui::SameLine(ImGui::GetWindowWidth() - 130);
   if (ImGui::Button("Mission list")) back_requested_ = true;
+  // What [ or ] landed on, named (the cursor alone does not say which event).
+  if (const MissionEvent* e = player.jumped_to())
+    ImGui::TextColored(kAmberText, "At event: %s", event_line(*e).c_str());
+  else
+    ImGui::TextColored(kDimText, "[ / ] step through the events; click one in the list to seek");
 }
 
 void ReplayBar::draw_timeline(ReplayPlayer& player) {
+  ImGui::Spacing();
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float w = std::max(10.0f, ImGui::GetContentRegionAvail().x), h = 30;
   ImGui::InvisibleButton("timeline", {w, h});
@@ -116,10 +123,16 @@ void ReplayBar::draw_timeline(ReplayPlayer& player) {
   }
   auto x_of = [&](double t) { return p0.x + float(t / duration) * w; };
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  for (const StateBand& b : player.timeline().state_bands())
-    draw->AddRectFilled({x_of(b.from_s), p0.y + 8},
-                        {std::max(x_of(b.to_s), x_of(b.from_s) + 1), p0.y + h},
-                        state_band_color(b.state));
+  for (const StateBand& b : player.timeline().state_bands()) {
+    const ImVec2 a{x_of(b.from_s), p0.y + 8},
+        c{std::max(x_of(b.to_s), x_of(b.from_s) + 1), p0.y + h};
+    draw->AddRectFilled(a, c, state_band_color(b.state));
+    // The band's step, where it fits (the tooltip names every band).
+    const char* name = mission_state_name(b.state);
+    const ImVec2 t = ImGui::CalcTextSize(name);
+    if (t.x + 6 < c.x - a.x)
+      draw->AddText({a.x + 3, a.y + (c.y - a.y - t.y) / 2}, IM_COL32(0, 0, 0, 255), name);
+  }
   for (double t : player.timeline().event_times())
     draw->AddLine({x_of(t), p0.y}, {x_of(t), p0.y + 8}, IM_COL32(220, 220, 220, 200));
   const float cx = x_of(player.time_s());

@@ -15,7 +15,7 @@ namespace nadir::ui {
 
 class ReplayBar {
  public:
-  static constexpr float kHeight = 84;
+  static constexpr float kHeight = 112;
 
   // `archive_path` is read again by the export's own reader (the timeline
   // the views use is not shared with the worker thread).

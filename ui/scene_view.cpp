@@ -11,7 +11,9 @@
 #include "engine/analysis/site_overlay.h"
 #include "ui/cable_marker.h"
 #include "ui/cell_info.h"
+#include "ui/legend.h"
 #include "ui/style.h"
+#include "ui/track_view_model.h"
 
 namespace nadir::ui {
 namespace {
@@ -36,11 +38,48 @@ void label(ImDrawList* draw, ImVec2 at, ImU32 color, const char* text) {
   draw->AddText(at, color, text);
 }
 
+// The robot's cell while its marker is seen (-1 without a fix: a lost robot
+// is not drawn where it was last).
 int robot_cell_index(const MissionModel& m, const PlaneGrid& g) {
-  if (m.track.empty()) return -1;
+  if (m.track.empty() || m.robot_lost || !m.track.back().detected) return -1;
   const TrackSampleRecord& s = m.track.back();
   if (s.cell_row < 0 || s.cell_col < 0 || s.cell_row >= g.rows || s.cell_col >= g.cols) return -1;
   return s.cell_row * g.cols + s.cell_col;
+}
+
+// The site's cell on the capture the site was chosen on (-1 elsewhere).
+int site_cell_index(const MissionModel& m, const CaptureOutcome& c) {
+  const PlaneGrid& g = c.analysis.grid;
+  if (&c != m.site_capture() || m.site.row < 0 || m.site.row >= g.rows || m.site.col >= g.cols)
+    return -1;
+  return m.site.row * g.cols + m.site.col;
+}
+
+// The robot's cell (blue), the path it drove and its course over the ground.
+template <class ToScreen>
+void draw_robot(ImDrawList* draw, const MissionModel& m, const PlaneGrid& g, ToScreen to_screen) {
+  auto centre = [&](const GridCell& c) {
+    const CellPlane& cell = g.cells[std::size_t(c.row * g.cols + c.col)];
+    return to_screen((cell.col0 + cell.col1) / 2.0, (cell.row0 + cell.row1) / 2.0);
+  };
+  std::vector<GridCell> path = robot_path(m.track);
+  std::erase_if(path, [&](const GridCell& c) { return c.row >= g.rows || c.col >= g.cols; });
+  for (std::size_t i = 1; i < path.size(); ++i)
+    draw->AddLine(centre(path[i - 1]), centre(path[i]), IM_COL32(120, 200, 255, 230), 2);
+  const int robot = robot_cell_index(m, g);
+  if (robot < 0) return;
+  const CellPlane& cell = g.cells[std::size_t(robot)];
+  draw->AddRectFilled(to_screen(cell.col0, cell.row0), to_screen(cell.col1, cell.row1),
+                      im_color(kRobotCell, 200));
+  if (const auto course = course_on_grid_deg(path); course && !path.empty()) {
+    const ImVec2 from = centre(path.back());
+    const ImVec2 corner = to_screen(cell.col1, cell.row1), origin = to_screen(cell.col0, cell.row0);
+    const float len = 2.5f * std::max(corner.x - origin.x, 8.0f);
+    const float rad = float(*course * M_PI / 180);
+    const ImVec2 tip{from.x + std::sin(rad) * len, from.y - std::cos(rad) * len};
+    draw->AddLine(from, tip, IM_COL32(255, 255, 255, 255), 3);
+    draw->AddCircleFilled(tip, 4, IM_COL32(255, 255, 255, 255));
+  }
 }
 
 }  // namespace
@@ -78,17 +117,23 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
   const CaptureOutcome* single = s.captures == CapturesShown::First ? c1 : (c2 ? c2 : c1);
   if (!single) single = c1 ? c1 : c2;
 
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImVec2 avail = ImGui::GetContentRegionAvail();
   const float gap = 8;
+  // The overlay's legend under the 2D views (the 3D view draws its own).
+  const float legend_h =
+      s.mode == SceneMode::Cloud3D ? 0 : legend_height(overlay_legend(), avail.x);
+  avail.y -= legend_h;
   if (s.mode == SceneMode::Cloud3D) {
-    cloud_view_.draw(single, robot_cell_index(m, single->analysis.grid), avail.x, avail.y, s);
+    cloud_view_.draw(single, site_cell_index(m, *single),
+                     robot_cell_index(m, single->analysis.grid), avail.x, avail.y, s);
   } else if (s.mode == SceneMode::Both) {
     const float half = (avail.x - gap) / 2;
     ImGui::BeginGroup();
     draw_capture(mission, *single, half, avail.y);
     ImGui::EndGroup();
     ImGui::SameLine(0, gap);
-    cloud_view_.draw(single, robot_cell_index(m, single->analysis.grid), half, avail.y, s);
+    cloud_view_.draw(single, site_cell_index(m, *single),
+                     robot_cell_index(m, single->analysis.grid), half, avail.y, s);
   } else if (s.captures == CapturesShown::Both && c1 && c2) {
     // Side by side or one above the other, whichever shows them larger.
     const float aspect =
@@ -112,6 +157,10 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
     }
   } else {
     draw_capture(mission, *single, avail.x, avail.y);
+  }
+  if (legend_h > 0) {
+    ImGui::SetCursorPosY(ImGui::GetWindowContentRegionMax().y - legend_h);
+    draw_legend(overlay_legend(), avail.x);
   }
   ImGui::End();
 }
@@ -160,10 +209,7 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
   // The chosen site (white) and the robot (blue) live on the site's view.
   if (is_site_view && m.site.row >= 0 && m.site.row < g.rows && m.site.col < g.cols)
     cell_rect(m.site.row * g.cols + m.site.col, IM_COL32(255, 255, 255, 255), 3, false);
-  if (is_site_view) {
-    const int robot = robot_cell_index(m, g);
-    if (robot >= 0) cell_rect(robot, im_color(kRobotCell, 200), 0, true);
-  }
+  if (is_site_view) draw_robot(draw, m, g, to_screen);
   // Hidden cables: a dashed line where the other view saw one.
   if (m.cable_views) {
     for (const HiddenCableMarker& mk : hidden_cable_markers(m, view, img_w, img_h)) {
@@ -194,11 +240,14 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
       ImGui::BeginTooltip();
       for (const std::string& line : cell_info_lines(c.analysis, cell.row, cell.col))
         ImGui::TextUnformatted(line.c_str());
-      if (is_site_view && m.state == MissionState::ChooseSite)
+      // A cell without data is no site: the tooltip does not offer it.
+      const bool choosable = is_site_view && m.state == MissionState::ChooseSite && cell.valid;
+      if (choosable)
         ImGui::TextColored(kGreenText, "click: choose as the site");
+      else if (is_site_view && m.state == MissionState::ChooseSite)
+        ImGui::TextColored(kDimText, "no terrain data here: not a site");
       ImGui::EndTooltip();
-      if (clicked && is_site_view && m.state == MissionState::ChooseSite)
-        mission.choose_cell(cell.row, cell.col);
+      if (clicked && choosable) mission.choose_cell(cell.row, cell.col);
     }
   }
 }

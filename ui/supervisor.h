@@ -32,6 +32,7 @@ class Supervisor {
 
   void frame(double now_s, std::span<const Console::KeyPress> keys);
   bool quit_requested() const;
+  void request_quit() { quit_ = true; }
   // "Nadir replay - Track - mission 3", or "Nadir replay - missions" on the list.
   std::string window_title() const;
   double fps() const;

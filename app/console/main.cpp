@@ -51,7 +51,8 @@ int no_display(const char* why) {
 std::vector<nadir::ui::Console::KeyPress> g_key_presses;
 
 void on_key(GLFWwindow*, int key, int, int action, int mods) {
-  if (action == GLFW_PRESS || action == GLFW_REPEAT) g_key_presses.push_back({key, mods});
+  if (action == GLFW_PRESS || action == GLFW_REPEAT)
+    g_key_presses.push_back({key, mods, action == GLFW_REPEAT});
 }
 
 void glfw_error(int code, const char* text) {
@@ -96,14 +97,20 @@ class Window {
   }
 
   // The plain frame loop: poll, update, draw, render, sleep to the cap.
-  // `screen` has frame(now_s, keys), window_title() and quit_requested().
+  // `screen` has frame(now_s, keys), window_title(), request_quit() and
+  // quit_requested().
   template <class Screen, class Update>
   void run(Screen& screen, Update update, int max_frames) {
     std::string title;
     long frame = 0;
     auto next_frame = std::chrono::steady_clock::now();
-    while (!glfwWindowShouldClose(window_) && !screen.quit_requested()) {
+    while (!screen.quit_requested()) {
       glfwPollEvents();
+      // The window's close button asks as Ctrl+Q does (a mission in progress).
+      if (glfwWindowShouldClose(window_)) {
+        glfwSetWindowShouldClose(window_, GLFW_FALSE);
+        screen.request_quit();
+      }
       update();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

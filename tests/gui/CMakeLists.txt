@@ -10,3 +10,8 @@ add_test(NAME gui_replay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_replay_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(gui_replay PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED gui_archive)
+# gui_lost_quit: at 1024x700, a camera that never sees the marker (lost robot
+# shown as lost), then Ctrl+Q mid-mission confirmed (the archive says aborted).
+add_test(NAME gui_lost_quit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_lost_quit_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(gui_lost_quit PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)

@@ -132,6 +132,10 @@ start_nadir() {
 # quit_nadir: Ctrl+Q, then the exit status must be 0.
 quit_nadir() {
   key ctrl+q
+  wait_exit
+}
+# wait_exit: nadir exits, with status 0.
+wait_exit() {
   local t0=$EPOCHREALTIME rc
   while kill -0 "$NADIR_PID" 2>/dev/null; do
     older_than "$t0" "$STEP_TIMEOUT" && fail "nadir still running ${STEP_TIMEOUT}s after Ctrl+Q"
@@ -180,6 +184,21 @@ click_at() {  # click_at X Y: move there, let ImGui see the pointer, click
   DISPLAY=$DISP xdotool mousemove --window "$WIN" "$1" "$2" || fail "xdotool mousemove"
   sleep 0.3  # a few frames for ImGui to see the pointer over the widget
   DISPLAY=$DISP xdotool click --window "$WIN" 1 || fail "xdotool click"
+}
+# hold_key KEY SECONDS: held as a person holds it (the hold-to-confirm).
+hold_key() {
+  DISPLAY=$DISP xdotool keydown --window "$WIN" "$1" || fail "xdotool keydown $1"
+  sleep "$2"
+  DISPLAY=$DISP xdotool keyup --window "$WIN" "$1" || fail "xdotool keyup $1"
+}
+# stays_in STATE SECONDS WHAT: the title keeps STATE (and nadir runs) for SECONDS.
+stays_in() {
+  local t0=$EPOCHREALTIME
+  while ! older_than "$t0" "$2"; do
+    kill -0 "$NADIR_PID" 2>/dev/null || fail "nadir exited after $3"
+    [[ $(state_of "$(title)") == "$1" ]] || fail "$3 left $1: $(title)"
+    sleep 0.1
+  done
 }
 pointer_away() { DISPLAY=$DISP xdotool mousemove --window "$WIN" 1500 890; }  # status bar: no tooltips
 

@@ -126,8 +126,12 @@ read -r _ _ recommended < <(sql "$LAST_CHOICE")
 pointer_away
 key v  # both views again
 
-# --- 5. Accept (Enter), lower, track ------------------------------------------------
+# --- 5. Accept: Enter alone does not lower, held 1.5 s it does; track ---------------
 key Return
+stays_in ChooseSite 1.5 "a tap of Enter at ChooseSite"
+[[ $(sql "$(count "kind = 'site_accepted'")") -eq 0 ]] || fail "a tap of Enter accepted the site"
+log "Enter tapped at ChooseSite: still choosing (hold needed)"
+hold_key Return 1.5
 wait_state Lower
 wait_state Track
 # Tracking: the nadir camera sees the robot's marker (the archive's track
@@ -171,14 +175,26 @@ done
 screenshot track
 log "drive (Up held 1 s): tracked cell ($row0, $col0) -> ($row1, $col1)"
 sql "SELECT * FROM track_samples WHERE mission_id = $MISSION ORDER BY seq" >"$ART/track_samples.txt"
+
+# --- 6. Enter at Track does not finish; Ctrl+Q asks, Esc stays; the hold finishes ---
 key Return
+stays_in Track 2 "a tap of Enter at Track"
+screenshot track-enter-tapped
+key ctrl+q
+stays_in Track 1.5 "Ctrl+Q at Track"
+screenshot track-quit-asks
+key Escape
+stays_in Track 0.5 "Esc in the quit dialog"
+log "Enter tapped at Track: still tracking; Ctrl+Q asked, Esc stayed"
+# Were the quit dialog still open, this hold would abort the mission.
+hold_key Return 1.5
 wait_state Done
 screenshot finished
 
-# --- 6. Quit (Ctrl+Q): exit status 0 ------------------------------------------------
+# --- 7. Quit (Ctrl+Q, the mission has ended: no question): exit status 0 ------------
 quit_nadir
 
-# --- 7. The archive -------------------------------------------------------------------
+# --- 8. The archive -------------------------------------------------------------------
 outcome=$(sql "SELECT outcome FROM missions WHERE id = $MISSION")
 [[ $outcome == completed ]] || fail "mission $MISSION outcome '$outcome', want completed"
 transitions=$(sql "SELECT state FROM events WHERE mission_id = $MISSION AND kind = 'state_changed'

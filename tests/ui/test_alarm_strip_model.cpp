@@ -27,10 +27,42 @@ AlarmList five_alarms() {
   return list;
 }
 
-TEST(AlarmStripModel, OpenAlarmsWarningsFirstThenOldestFirst) {
+TEST(AlarmStripModel, OpenAlarmsWarningsFirstThenNewestFirst) {
   const AlarmList list = five_alarms();
-  // Warnings (t 2, t 5), then the caution (t 1), then the advisory (t 0).
+  // Warnings (t 5, t 2), then the caution (t 1), then the advisory (t 0).
+  EXPECT_EQ(ids(open_alarms(list)), (std::vector<int>{2, 4, 1, 3}));
+}
+
+TEST(AlarmStripModel, ARepeatMovesAnAlarmToTheTopOfItsSeverity) {
+  AlarmList list = five_alarms();
+  list.raise("warning-d", AlarmSeverity::Warning, "warning at 2", 9.0);  // id 4 again
   EXPECT_EQ(ids(open_alarms(list)), (std::vector<int>{4, 2, 1, 3}));
+}
+
+TEST(AlarmStripModel, StripRowsKeepTheLastRowForTheCountOfMore) {
+  EXPECT_EQ(strip_rows(0, 3).shown, 0);
+  EXPECT_EQ(strip_rows(3, 3).shown, 3);
+  EXPECT_EQ(strip_rows(3, 3).more, 0);
+  EXPECT_EQ(strip_rows(4, 3).shown, 2);
+  EXPECT_EQ(strip_rows(4, 3).more, 2);
+  EXPECT_EQ(strip_rows(21, 3).shown + strip_rows(21, 3).more, 21);
+}
+
+TEST(AlarmStripModel, BlockingTagFollowsTheMission) {
+  AlarmList list;
+  const int blocking = list.raise("hidden", AlarmSeverity::Warning, "hidden", 1.0, true).alarm->id;
+  const int other = list.raise("other", AlarmSeverity::Caution, "caution", 2.0).alarm->id;
+  const Alarm* a = list.find(blocking);
+  MissionModel m;
+  m.state = MissionState::ChooseSite;
+  EXPECT_EQ(blocking_tag(*a, m), "  [blocks the mission]");
+  m.site.overridden = true;
+  EXPECT_EQ(blocking_tag(*a, m), "  [overridden]");
+  m.site.overridden = false;
+  m.state = MissionState::Track;
+  EXPECT_EQ(blocking_tag(*a, m), "");
+  m.state = MissionState::ChooseSite;
+  EXPECT_EQ(blocking_tag(*list.find(other), m), "");
 }
 
 TEST(AlarmStripModel, OpenAlarmsDropNothingAndRepeatsStayOne) {
@@ -45,7 +77,7 @@ TEST(AlarmStripModel, OpenAlarmsDropNothingAndRepeatsStayOne) {
   EXPECT_EQ(open.front()->id, 1);
   EXPECT_EQ(open.front()->count, 3);
   EXPECT_EQ(open.back()->text, "advisory");
-  EXPECT_DOUBLE_EQ(open.back()->raised_t_s, 29.0);
+  EXPECT_DOUBLE_EQ(open.back()->raised_t_s, 10.0);  // the oldest advisory last
 }
 
 TEST(AlarmStripModel, NoAlarms) {
@@ -60,7 +92,7 @@ TEST(AlarmStripModel, HistoryMostRecentlyAcknowledgedFirst) {
   ASSERT_TRUE(list.acknowledge(1, "ana", 10.0));
   ASSERT_TRUE(list.acknowledge(3, "bo", 20.0));
   EXPECT_EQ(ids(alarm_history(list)), (std::vector<int>{3, 1, 5}));
-  EXPECT_EQ(ids(open_alarms(list)), (std::vector<int>{4, 2}));
+  EXPECT_EQ(ids(open_alarms(list)), (std::vector<int>{2, 4}));
 }
 
 TEST(AlarmStripModel, OldestOpenAlarmIgnoresSeverity) {

@@ -154,7 +154,8 @@ TEST(KeyBindings, ExtraHelpLines) {
     EXPECT_NE(*h.effect, '\0') << h.keys;
     EXPECT_TRUE(keys.insert(h.keys).second) << h.keys << " listed twice";
   }
-  EXPECT_TRUE(keys.count("Arrows (held)"));
+  EXPECT_TRUE(keys.count("Up / Down (held)"));
+  EXPECT_TRUE(keys.count("Left / Right (held)"));
   EXPECT_TRUE(keys.count("Click in 2D"));
   EXPECT_TRUE(keys.count("Click an alarm"));
   EXPECT_FALSE(keys.count(""));

@@ -90,4 +90,77 @@ TEST(TrackViewModel, AllLost) {
 }
 
 }  // namespace
+TEST(TrackViewModel, LastFixIsTheNewestDetectedSample) {
+  std::vector<TrackSampleRecord> track = two_hz_track();  // sample 9 (t 4.5) lost, 10 detected
+  EXPECT_DOUBLE_EQ(*last_fix_t_s(track), 5.0);
+  track.back().detected = false;
+  EXPECT_DOUBLE_EQ(*last_fix_t_s(track), 4.0);  // sample 8
+  for (TrackSampleRecord& t : track) t.detected = false;
+  EXPECT_FALSE(last_fix_t_s(track));
+}
+
+TEST(TrackViewModel, PathKeepsCellChangesOfDetectedSamples) {
+  std::vector<TrackSampleRecord> track;
+  auto add = [&](bool detected, int row, int col) {
+    TrackSampleRecord s;
+    s.detected = detected;
+    s.cell_row = row;
+    s.cell_col = col;
+    track.push_back(s);
+  };
+  add(true, 5, 5);
+  add(true, 5, 5);
+  add(false, 9, 9);  // not detected: not on the path
+  add(true, 4, 5);
+  add(true, -1, -1);  // off the grid
+  add(true, 5, 5);    // back: counted again
+  const auto path = robot_path(track);
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path[1], (GridCell{4, 5}));
+  EXPECT_EQ(path[2], (GridCell{5, 5}));
+}
+
+TEST(TrackViewModel, CourseOnGridClockwiseFromUp) {
+  EXPECT_FALSE(course_on_grid_deg({}));
+  EXPECT_FALSE(course_on_grid_deg({{3, 3}}));
+  EXPECT_NEAR(*course_on_grid_deg({{5, 3}, {4, 3}}), 0, 1e-9);    // up the grid
+  EXPECT_NEAR(*course_on_grid_deg({{5, 3}, {5, 4}}), 90, 1e-9);   // right
+  EXPECT_NEAR(*course_on_grid_deg({{5, 3}, {6, 3}}), 180, 1e-9);  // down
+  EXPECT_NEAR(*course_on_grid_deg({{5, 3}, {5, 2}}), 270, 1e-9);  // left
+  // Only the last `cells` cells count: an old detour does not.
+  EXPECT_NEAR(*course_on_grid_deg({{0, 0}, {9, 9}, {9, 8}, {8, 8}}, 2), 0, 1e-9);
+}
+
+TEST(TrackViewModel, ReadoutShowsDashesNotZerosWithoutAFix) {
+  MissionModel m;
+  m.t_s = 5.0;
+  m.track = two_hz_track();  // the newest sample (t 5.0) is detected
+  TrackReadout r = track_readout(m);
+  EXPECT_TRUE(r.fix);
+  EXPECT_EQ(r.status, "Tag detected");
+  EXPECT_EQ(r.range, "Range 2.10 m");
+  EXPECT_EQ(r.fix_age, "fix 0.0 s old");
+
+  m.track.back().detected = false;  // lost for a moment: last fix at t 4.0
+  m.t_s = 6.5;
+  r = track_readout(m);
+  EXPECT_FALSE(r.fix);
+  EXPECT_EQ(r.status, "Tag not detected");
+  EXPECT_EQ(r.range, "Range --");
+  EXPECT_EQ(r.offset_level, "Offset north --  east --");
+  EXPECT_EQ(r.offset_camera.find("0.00"), std::string::npos);
+  EXPECT_EQ(r.fix_age, "last fix 2.5 s ago (at 00:04)");
+
+  m.robot_lost = true;  // the mission declared it lost
+  m.track.back().detected = true;
+  r = track_readout(m);
+  EXPECT_FALSE(r.fix);
+  EXPECT_EQ(r.status, "ROBOT LOST");
+  EXPECT_EQ(r.range, "Range --");
+
+  m = MissionModel{};
+  m.track.push_back(TrackSampleRecord{});  // never detected
+  EXPECT_EQ(track_readout(m).fix_age, "no fix yet");
+}
+
 }  // namespace nadir::ui
