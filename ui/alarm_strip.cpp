@@ -61,7 +61,7 @@ void AlarmStrip::draw_header(const MissionModel& m, ViewSettings& settings, floa
   if (m.robot_lost) {
     // The banner: nothing else on screen may look as if all is well.
     draw->AddRectFilled(p, {p.x + w, p.y + kHeaderH - 2}, kWarningRed, 3);
-    std::snprintf(text, sizeof text, "ROBOT LOST  no marker for %.0f s (last fix at %s)",
+    std::snprintf(text, sizeof text, "ROBOT LOST  no marker for %.0f s (since %s)",
                   std::max(0.0, m.t_s - m.robot_lost_since_s),
                   format_mission_time(m.robot_lost_since_s).c_str());
     draw->AddText({p.x + 10, p.y + 4}, IM_COL32(255, 255, 255, 255), text);

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "mission/site_checks.h"
+#include "ui/alarm_strip_model.h"
 
 namespace nadir::ui {
 
@@ -16,8 +17,7 @@ bool primary_needs_hold(const MissionModel& m) {
 std::vector<std::string> finish_warnings(const MissionModel& m) {
   std::vector<std::string> out;
   if (m.robot_lost)
-    out.push_back("ROBOT LOST: no marker since " + std::to_string(int(m.robot_lost_since_s)) +
-                  " s");
+    out.push_back("ROBOT LOST: no marker since " + format_mission_time(m.robot_lost_since_s));
   else if (m.track.empty() || !m.track.back().detected)
     out.push_back("the robot's tag is not acquired");
   int warnings = 0;

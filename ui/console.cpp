@@ -190,7 +190,11 @@ void Console::frame(double now_s, std::span<const KeyPress> keys) {
     events.h -= l.mission.h;
   }
   alarms_.draw(mission_, l.alarms, settings_);
-  mission_panel_.draw(mission_, l.mission, pk);
+  // The quit dialog is modal: Enter held there must not also fill the
+  // panel's primary hold (finish) under it.
+  PanelKeys panel_keys = pk;
+  if (quit_dialog_.is_open()) panel_keys.enter = {};
+  mission_panel_.draw(mission_, l.mission, panel_keys);
   vehicle_panel_.draw(mission_.model(), l.vehicle);
   scene_.draw(mission_, l.scene, settings_);
   tracking_.draw(mission_.model(), l.tracking);

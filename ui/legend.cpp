@@ -78,21 +78,9 @@ std::span<const LegendItem> overlay_legend() {
       {kCautionAmber, "cable hidden here", Swatch::Dashed},
       {IM_COL32(255, 255, 255, 255), "site", Swatch::Outline},
       {im_color(kRobotCell), "robot"},
+      {IM_COL32(120, 200, 255, 255), "its path", Swatch::Line},
+      {IM_COL32(255, 255, 255, 255), "its course", Swatch::Line},
       {im_color(kInvalidCell), "no data"},
-  };
-  return items;
-}
-
-std::span<const LegendItem> terrain_map_legend() {
-  static const LegendItem items[] = {
-      {overlay(overlay_colors::kLargestRegion), "largest safe region"},
-      {overlay(overlay_colors::kAcceptable), "acceptable"},
-      {overlay(overlay_colors::kUnacceptable), "unacceptable"},
-      {im_color(kInvalidCell), "no data"},
-      {IM_COL32(255, 255, 255, 255), "site", Swatch::Outline},
-      {im_color(kRobotCell), "robot"},
-      {IM_COL32(120, 200, 255, 255), "path", Swatch::Line},
-      {IM_COL32(255, 255, 255, 255), "course", Swatch::Line},
   };
   return items;
 }

@@ -22,8 +22,7 @@ void draw_legend(std::span<const LegendItem> items, float width);
 float legend_height(std::span<const LegendItem> items, float width);
 
 // The colours of the 2D overlay (engine/analysis/site_overlay) and of the
-// console's marks on it; those of the terrain map.
+// console's marks on it (the terrain map uses the same).
 std::span<const LegendItem> overlay_legend();
-std::span<const LegendItem> terrain_map_legend();
 
 }  // namespace nadir::ui

@@ -22,6 +22,28 @@ const char* spinner(double t_s) {
   return frames[int(std::fmod(t_s * 8, 4.0))];
 }
 
+// One line for the whole checklist where the panel is short (1024x700):
+// the current step with its number, the instruction stays in view.
+void draw_steps_compact(const MissionModel& m) {
+  const auto steps = step_list(m);
+  int done = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const StepItem& s = steps[i];
+    done += s.status == StepStatus::Done ? 1 : 0;
+    if (s.status != StepStatus::Current && s.status != StepStatus::Aborted) continue;
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetTextLineHeightWithSpacing();
+    ImGui::GetWindowDrawList()->AddRectFilled(
+        p, {p.x + ImGui::GetContentRegionAvail().x, p.y + h},
+        s.status == StepStatus::Aborted ? IM_COL32(120, 30, 30, 255) : IM_COL32(40, 90, 160, 255),
+        3);
+    ImGui::Text("> step %d of %d: %s%s", int(i) + 1, int(steps.size()), s.label.c_str(),
+                s.status == StepStatus::Aborted ? " (aborted)" : "");
+    return;
+  }
+  ImGui::TextColored(kDimText, "%d of %d steps done", done, int(steps.size()));
+}
+
 void draw_steps(const MissionModel& m) {
   for (const StepItem& s : step_list(m)) {
     switch (s.status) {
@@ -92,7 +114,12 @@ void MissionPanel::draw(MissionControl& mission, const Rect& r, const PanelKeys&
 
 void MissionPanel::draw_guidance(MissionControl& mission) {
   const MissionModel& m = mission.model();
-  draw_steps(m);
+  // The full checklist when it leaves room for a few lines of guidance.
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  if (ImGui::GetContentRegionAvail().y >= line * float(step_list(m).size() + 6))
+    draw_steps(m);
+  else
+    draw_steps_compact(m);
   ImGui::Separator();
   const StepGuidance g =
       step_guidance(m, mission.live() ? GuidanceMode::Live : GuidanceMode::Replay);

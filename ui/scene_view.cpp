@@ -95,7 +95,8 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
   ImGui::SameLine();
   ImGui::RadioButton("2D+3D [5]", &mode, 2);
   s.mode = SceneMode(mode);
-  ImGui::SameLine(0, 30);
+  // The capture selectors beside the mode, or under it in a narrow window.
+  if (ImGui::GetContentRegionAvail().x > 620) ImGui::SameLine(0, 30);
   int shown = int(s.captures);
   ImGui::RadioButton("view 1", &shown, 0);
   ImGui::SameLine();

@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "ui/cell_colors.h"
-#include "ui/legend.h"
 #include "ui/style.h"
 #include "ui/track_view_model.h"
 #include "ui/tracking_panel.h"
@@ -18,10 +17,9 @@ void TrackingPanel::draw_terrain_map(const MissionModel& m, float width, float h
   const CaptureOutcome* c = m.site_capture();
   if (!c || c->analysis.grid.cells.empty()) return;
   const PlaneGrid& g = c->analysis.grid;
-  ImGui::TextUnformatted("Terrain map (view 2's grid)");
-  // As large as the width and the height left allow, its legend under it.
-  const float room =
-      height - ImGui::GetTextLineHeightWithSpacing() - legend_height(terrain_map_legend(), width);
+  ImGui::TextUnformatted("Terrain map");
+  // As large as the width and the height left allow, a caption under it.
+  const float room = height - 2 * ImGui::GetTextLineHeightWithSpacing();
   const float cell =
       std::max(2.0f, std::floor(std::min(width / float(g.cols), room / float(g.rows))));
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -56,7 +54,9 @@ void TrackingPanel::draw_terrain_map(const MissionModel& m, float width, float h
     draw->AddLine(from, tip, IM_COL32(255, 255, 255, 255), 2);
     draw->AddCircleFilled(tip, 3, IM_COL32(255, 255, 255, 255));
   }
-  draw_legend(terrain_map_legend(), width);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextColored(kDimText, "colours as the scene's legend");
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace nadir::ui

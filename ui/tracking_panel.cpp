@@ -56,7 +56,7 @@ void TrackingPanel::draw(const MissionModel& m, const Rect& r) {
   const float w = ImGui::GetContentRegionAvail().x;
   update_frame(m);
   if (!frame_.empty()) {
-    const float h = std::min(w * float(frame_.height()) / float(frame_.width()), r.h * 0.3f);
+    const float h = std::min(w * float(frame_.height()) / float(frame_.width()), r.h * 0.35f);
     const ImVec2 p = ImGui::GetCursorScreenPos();
     ImGui::Image(frame_.imgui_id(), {h * float(frame_.width()) / float(frame_.height()), h});
     if (m.nadir_frame_t_s >= 0) {
@@ -73,15 +73,29 @@ void TrackingPanel::draw(const MissionModel& m, const Rect& r) {
     ImGui::PopTextWrapPos();
   }
   if (!m.track.empty()) draw_numbers(m, w);
-  // The map gets the room left but for the unsafe moves under it.
-  draw_terrain_map(m, w,
-                   ImGui::GetContentRegionAvail().y - 3 * ImGui::GetTextLineHeightWithSpacing());
+  // The map, with the centering arrow beside it; the unsafe moves (with a
+  // fix) take about two lines under them.
+  const bool fix = !m.track.empty() && m.track.back().detected && !m.robot_lost;
+  const float room =
+      ImGui::GetContentRegionAvail().y - (fix ? 2 * ImGui::GetTextLineHeightWithSpacing() : 0);
+  constexpr float kSide = 150;
+  const bool side = !m.track.empty() && w > 2 * kSide;
+  ImGui::BeginGroup();
+  draw_terrain_map(m, side ? w - kSide - 8 : w, room);
+  ImGui::EndGroup();
+  if (side) {
+    ImGui::SameLine(0, 8);
+    ImGui::BeginGroup();
+    TrackSampleRecord shown = m.track.back();
+    shown.detected = fix;
+    draw_arrow(shown, 72);
+    ImGui::EndGroup();
+  }
   if (!m.track.empty()) draw_unsafe_moves(m);
   ImGui::End();
 }
 
 void TrackingPanel::draw_numbers(const MissionModel& m, float w) {
-  const TrackSampleRecord& s = m.track.back();
   const TrackReadout r = track_readout(m);
   ImGui::TextColored(r.lost ? kRedText : r.fix ? kGreenText : kAmberText, "%s", r.status.c_str());
   ImGui::SameLine();
@@ -101,22 +115,20 @@ void TrackingPanel::draw_numbers(const MissionModel& m, float w) {
       std::ofstream(trace_path_, std::ios::app) << m.t_s << " " << line << "\n";
     }
   }
-  const bool fix = r.fix;
 
   // The plots keep their place with no detection in the window.
   const OffsetSeries series = recent_offsets(m.track, 20);
-  const float plot_w = w - 60;
   const float none = 0;
   const bool empty = series.north_m.empty();
-  ImGui::PlotLines("north", empty ? &none : series.north_m.data(),
-                   empty ? 1 : int(series.north_m.size()), 0, empty ? "no fix" : nullptr, -1.0f,
-                   1.0f, {plot_w, kPlotH});
-  ImGui::PlotLines("east", empty ? &none : series.east_m.data(),
-                   empty ? 1 : int(series.east_m.size()), 0, empty ? "no fix" : nullptr, -1.0f,
-                   1.0f, {plot_w, kPlotH});
-  TrackSampleRecord shown = s;
-  shown.detected = fix;
-  draw_arrow(shown, 80);
+  // North and east side by side: the map under them keeps its room.
+  const float half = (w - ImGui::GetStyle().ItemSpacing.x) / 2;
+  ImGui::PlotLines("##north", empty ? &none : series.north_m.data(),
+                   empty ? 1 : int(series.north_m.size()), 0, empty ? "north: no fix" : "north",
+                   -1.0f, 1.0f, {half, kPlotH});
+  ImGui::SameLine();
+  ImGui::PlotLines("##east", empty ? &none : series.east_m.data(),
+                   empty ? 1 : int(series.east_m.size()), 0, empty ? "east: no fix" : "east", -1.0f,
+                   1.0f, {half, kPlotH});
 }
 
 void TrackingPanel::draw_unsafe_moves(const MissionModel& m) {
@@ -159,20 +171,18 @@ void TrackingPanel::draw_arrow(const TrackSampleRecord& s, float size) {
   } else {
     draw->AddCircleFilled(c, 4, IM_COL32(120, 200, 120, 255));
   }
-  ImGui::SameLine();
-  ImGui::BeginGroup();
+  // The words under the circle (the column beside the map is narrow).
   if (!s.detected) {
     ImGui::TextColored(kDimText, "Centering: no fix");
     ImGui::TextColored(kDimText, "north --");
     ImGui::TextColored(kDimText, "east  --");
-    ImGui::TextColored(kDimText, "(no command without a fix)");
+    ImGui::TextColored(kDimText, "(no command)");
   } else {
-    ImGui::TextUnformatted(has_command ? "Centering command" : "Offset to close");
+    ImGui::TextUnformatted(has_command ? "Centering cmd" : "Offset to close");
     ImGui::Text("north %+.2f m", north);
     ImGui::Text("east  %+.2f m", east);
-    if (!has_command) ImGui::TextColored(kDimText, "(no command: within deadband)");
+    if (!has_command) ImGui::TextColored(kDimText, "(in deadband)");
   }
-  ImGui::EndGroup();
 }
 
 }  // namespace nadir::ui

@@ -57,13 +57,16 @@ void VehiclePanel::draw(const MissionModel& m, const Rect& r) {
   begin_panel("Vehicle", r);
   const VehicleState& v = m.vehicle;
   const auto rows = vehicle_rows(m);
-  if (ImGui::BeginTable("vehicle", 2, ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("vehicle", 2, ImGuiTableFlags_SizingFixedFit)) {
+    // Names at their width, values wrapped in the rest: never clipped.
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     for (const auto& [name, value] : rows) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name.c_str());
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(value.c_str());
+      ImGui::TextWrapped("%s", value.c_str());
     }
     ImGui::EndTable();
   }

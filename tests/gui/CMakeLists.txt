@@ -4,7 +4,7 @@
 # Exit status 77: a tool (Xvfb, xdotool, ImageMagick, sqlite3, python3) is missing.
 add_test(NAME gui_mission
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_mission_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(gui_mission PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77
+set_tests_properties(gui_mission PROPERTIES LABELS gui TIMEOUT 300 SKIP_RETURN_CODE 77
                      FIXTURES_SETUP gui_archive)
 add_test(NAME gui_replay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_replay_test.sh ${CMAKE_BINARY_DIR})

@@ -8,7 +8,7 @@
 # shellcheck shell=bash disable=SC2034
 
 GUI_LIB_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-NADIR=$BUILD/bin/nadir
+NADIR=${NADIR_BIN:-$BUILD/bin/nadir}  # NADIR_BIN: another build, to compare
 STEP_TIMEOUT=${NADIR_GUI_STEP_TIMEOUT:-60}  # seconds, for each wait
 WIDTH=1600
 HEIGHT=900
@@ -16,7 +16,10 @@ HEIGHT=900
 # down to the status bar (26 px); the alarm strip above it has no teal and no
 # pure red, so the rows start at the top.
 SCENE="352 1216 0 874"
-TRACKING="1220 1596 0 874"  # the tracking panel's columns
+# The tracking panel's columns, down to below its nadir camera frame (a
+# third of the panel's height under the fixed alarm strip): the marker search
+# reads only those rows.
+TRACKING="1220 1596 0 460"
 
 START=$EPOCHREALTIME
 XVFB_PID=""
@@ -185,11 +188,16 @@ click_at() {  # click_at X Y: move there, let ImGui see the pointer, click
   sleep 0.3  # a few frames for ImGui to see the pointer over the widget
   DISPLAY=$DISP xdotool click --window "$WIN" 1 || fail "xdotool click"
 }
-# hold_key KEY SECONDS: held as a person holds it (the hold-to-confirm).
+# hold_key KEY SECONDS [quits]: held as a person holds it (the
+# hold-to-confirm); with "quits" the window may be gone before the release.
 hold_key() {
   DISPLAY=$DISP xdotool keydown --window "$WIN" "$1" || fail "xdotool keydown $1"
   sleep "$2"
-  DISPLAY=$DISP xdotool keyup --window "$WIN" "$1" || fail "xdotool keyup $1"
+  if [[ ${3:-} == quits ]]; then
+    DISPLAY=$DISP xdotool keyup --window "$WIN" "$1" 2>/dev/null
+  else
+    DISPLAY=$DISP xdotool keyup --window "$WIN" "$1" || fail "xdotool keyup $1"
+  fi
 }
 # stays_in STATE SECONDS WHAT: the title keeps STATE (and nadir runs) for SECONDS.
 stays_in() {

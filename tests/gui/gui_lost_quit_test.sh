@@ -74,7 +74,7 @@ log "robot lost: panel '$(tail -n 1 "$NADIR_TRACKING_TRACE")', banner $banner px
 key ctrl+q
 stays_in Track 1.5 "Ctrl+Q at Track"
 screenshot quit-asks-1024x700
-hold_key Return 1.5
+hold_key Return 1.5 quits
 wait_exit
 fps=$(grep -o '[0-9]* FPS' "$ART/nadir.log" | tail -n 1)
 log "FPS while tracking (1024x700, Xvfb, software GL): $fps"

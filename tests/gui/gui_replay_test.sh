@@ -3,7 +3,8 @@
 # over the archive gui_mission left behind: the mission list (a click picks
 # the mission, Enter opens it), Space plays, ] and [ step through the events
 # in the order the archive recorded them, the overlay is drawn again at
-# ChooseSite, operator keys change nothing, and the archive file is unchanged.
+# ChooseSite, operator keys change nothing, at Track the archived nadir frame
+# and the tether length are shown, and the archive file is unchanged.
 #
 # Usage: gui_replay_test.sh BUILD_DIR   (ctest passes ${CMAKE_BINARY_DIR};
 # the gui_archive fixture runs gui_mission first). Screenshots go to
@@ -80,6 +81,7 @@ while [[ $last != Done ]]; do
     sleep 0.1
     state=$(state_of "$(title)")
   done
+  ((presses == 3)) && screenshot replay-jumped  # the event landed on is named
   [[ $state == "$last" ]] && continue
   i=$((i + 1))
   [[ $state == "${expected[$i]:-}" ]] ||
@@ -126,7 +128,11 @@ quit_nadir
 # The live console traced every change of its vehicle panel with the mission
 # time; the replay opened at such a time must draw the same values.
 LIVE_TRACE=$BUILD/gui-artifacts/live-vehicle-panel.txt
-live_line=$(grep 'Robot: on the ground' "$LIVE_TRACE" | sed -n '5p')
+# A moment with an archived nadir frame (2 a second once tracking): the
+# first traced line at least half a second after the first frame.
+first_frame=$(sql "SELECT MIN(t_s) FROM frames WHERE mission_id = $MISSION")
+[[ -n $first_frame ]] || fail "no nadir frame archived for mission $MISSION"
+live_line=$(awk -v t="$first_frame" '$1 >= t + 0.5 && /Robot: on the ground/' "$LIVE_TRACE" | head -n 1)
 [[ -n $live_line ]] || fail "no vehicle panel at Track in $LIVE_TRACE"
 at=${live_line%% *}
 export NADIR_PANEL_TRACE=$ART/replay-vehicle-panel.txt
@@ -142,7 +148,15 @@ replay_line=$(head -n 1 "$NADIR_PANEL_TRACE")
   fail "vehicle panel at $at s: replay '${replay_line#* }', live '${live_line#* }'"
 [[ ${live_line#* } == *"Tether out: "[1-9]* ]] || fail "live tether at Track: ${live_line#* }"
 log "vehicle panel at $at s as the operator saw it: ${replay_line#* }"
-screenshot replay-track-vehicle
+# The nadir camera frame archived at that time, with the robot's marker in it.
+t0=$EPOCHREALTIME
+while :; do
+  read -r tag_x tag_y n < <(REGION=$TRACKING shot replay-track-vehicle tag)
+  ((n > 0)) && break
+  older_than "$t0" "$STEP_TIMEOUT" && fail "the replay at Track shows no archived nadir frame with the marker"
+  sleep 0.3
+done
+log "archived nadir frame at $at s: the marker at ($tag_x, $tag_y) on screen"
 quit_nadir
 unset NADIR_PANEL_TRACE
 
