@@ -77,13 +77,16 @@ void MissionPanel::draw_override_dialog(MissionControl& mission, const PanelKeys
   if (!override_confirming_) {
     // Step 1: the reason. Enter in the field goes to step 2, never further.
     ImGui::TextUnformatted("Reason (required, stored with the override):");
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    // Enter leaves the field: a refused reason gives it the keyboard back.
+    if (ImGui::IsWindowAppearing() || override_refocus_) ImGui::SetKeyboardFocusHere();
+    override_refocus_ = false;
     ImGui::SetNextItemWidth(480);
     const bool entered =
         ImGui::InputText("##override", &override_reason_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button("Next: confirm the override", {480, 0}) || entered) {
       override_blank_tried_ = is_blank(override_reason_);
       override_confirming_ = !override_blank_tried_;
+      override_refocus_ = override_blank_tried_;
     }
     if (override_blank_tried_ && is_blank(override_reason_))
       ImGui::TextColored(kRedText, "A reason is required (blank or spaces only is not one).");

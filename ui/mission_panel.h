@@ -42,6 +42,7 @@ class MissionPanel {
   bool close_requested_ = false;                     // Esc: close the open popup
   bool override_confirming_ = false;                 // the override's second step
   bool override_blank_tried_ = false;                // "next" with a blank reason
+  bool override_refocus_ = false;                    // give the reason field the keyboard
   double hold_hint_until_s_ = -1;                    // "hold to confirm" after a tap
   std::string abort_reason_, override_reason_;
 };
