@@ -15,7 +15,10 @@
 
 namespace nadir {
 
-enum class ImageColor { Bgr, Gray };  // what the decoded cv::Mat holds (8 bits a channel)
+// What the decoded cv::Mat holds: 8 bits a channel, except GrayKeepDepth,
+// grey with a 16-bit PNG's 16 bits kept (CV_16U; ground-truth disparity
+// maps store sub-pixel values in them), 8 bits for any other file.
+enum class ImageColor { Bgr, Gray, GrayKeepDepth };
 
 struct ImageLimits {
   // 40 MP: twice the largest camera in the thesis' sizing table (2300x1725 =

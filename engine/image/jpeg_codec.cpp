@@ -97,9 +97,9 @@ bool run_decode(JpegJob& j) {
   j.height = int(j.in.image_height);
   if (!size_within_limits(j.in.image_width, j.in.image_height, j.limits, j.error)) return false;
   if (j.header_only) return true;
-  j.in.out_color_space = j.color == ImageColor::Gray ? JCS_GRAYSCALE : JCS_EXT_BGR;
+  j.in.out_color_space = j.color == ImageColor::Bgr ? JCS_EXT_BGR : JCS_GRAYSCALE;
   jpeg_start_decompress(&j.in);
-  const int channels = j.color == ImageColor::Gray ? 1 : 3;
+  const int channels = j.color == ImageColor::Bgr ? 3 : 1;
   if (j.in.output_components != channels) {
     j.error = "unsupported colour space";
     return false;

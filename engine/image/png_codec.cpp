@@ -73,14 +73,16 @@ void on_write(png_structp png, png_bytep data, png_size_t n) {
 
 void on_flush(png_structp) {}
 
-// Asks libpng for 8-bit rows of the wanted channels, whatever the file holds.
+// Asks libpng for 8-bit rows of the wanted channels, whatever the file holds
+// (16-bit grey rows in host order for GrayKeepDepth of a 16-bit file).
 void set_transforms(PngJob& j, int depth, int color_type) {
-  if (depth == 16) png_set_strip_16(j.png);
+  if (depth == 16 && j.color != ImageColor::GrayKeepDepth) png_set_strip_16(j.png);
+  if (depth == 16 && j.color == ImageColor::GrayKeepDepth) png_set_swap(j.png);
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(j.png);
   if (color_type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(j.png);
   if (color_type & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(j.png);
   const bool colour = (color_type & PNG_COLOR_MASK_COLOR) != 0;
-  if (j.color == ImageColor::Gray && colour)
+  if (j.color != ImageColor::Bgr && colour)
     png_set_rgb_to_gray_fixed(j.png, PNG_ERROR_ACTION_NONE, 29900, 58700);  // ITU-R BT.601
   if (j.color == ImageColor::Bgr) {
     if (!colour) png_set_gray_to_rgb(j.png);
@@ -108,13 +110,14 @@ bool run_decode(PngJob& j) {
   if (j.header_only) return true;
   set_transforms(j, depth, color_type);
   png_read_update_info(j.png, j.info);
-  const int channels = j.color == ImageColor::Gray ? 1 : 3;
+  const int channels = j.color == ImageColor::Bgr ? 3 : 1;
+  const bool wide = depth == 16 && j.color == ImageColor::GrayKeepDepth;
   if (png_get_channels(j.png, j.info) != channels ||
-      png_get_rowbytes(j.png, j.info) != w * channels) {
+      png_get_rowbytes(j.png, j.info) != w * channels * (wide ? 2 : 1)) {
     j.error = "unsupported pixel layout";
     return false;
   }
-  j.image.create(int(h), int(w), CV_8UC(channels));
+  j.image.create(int(h), int(w), wide ? CV_16UC1 : CV_8UC(channels));
   j.rows.resize(h);
   for (png_uint_32 r = 0; r < h; ++r) j.rows[r] = j.image.ptr(int(r));
   png_read_image(j.png, j.rows.data());
