@@ -12,7 +12,7 @@ inline constexpr const char* kYawTimeout = "yaw-timeout";
 inline constexpr const char* kNoSite = "no-site";
 inline constexpr const char* kLowerTimeout = "lower-timeout";
 inline constexpr const char* kCameraLost = "camera-lost";
-inline constexpr const char* kTrackLost = "track-lost";
+inline constexpr const char* kTrackLost = "track-lost";           // ROBOT LOST
 inline constexpr const char* kHiddenCable = "hidden-cable";       // :view:cable
 inline constexpr const char* kSiteNearCable = "site-near-cable";  // :row:col
 inline constexpr const char* kUnsafeMove = "unsafe-move";         // :cell (old) or :hazard
@@ -31,6 +31,16 @@ inline bool is(const std::string& key, const char* prefix) {
   const std::string p(prefix);
   return key == p ||
          (key.size() > p.size() && key.compare(0, p.size(), p) == 0 && key[p.size()] == ':');
+}
+
+// The link's loss, as its alarm key (cleared when the link is back).
+inline constexpr const char* kVehicleLinkLost = "link:link lost";
+
+// Alarms whose condition the mission keeps watching and clears when it goes
+// away (alarm_cleared events); the others are latched findings (a hidden
+// cable, a timeout) that an acknowledgement settles.
+inline bool condition_watched(const std::string& key) {
+  return is(key, kUnsafeMove) || key == kTrackLost || key == kCameraLost || key == kVehicleLinkLost;
 }
 
 }  // namespace nadir::alarm_key

@@ -1,4 +1,4 @@
-// Latching, counting, acknowledging alarms.
+// Latching, counting, acknowledging, clearing and shelving alarms.
 #include "mission/alarm_list.h"
 
 #include <algorithm>
@@ -70,6 +70,50 @@ std::vector<const Alarm*> AlarmList::unacknowledged() const {
 bool AlarmList::any_blocking() const {
   return std::any_of(alarms_.begin(), alarms_.end(),
                      [](const Alarm& a) { return a.blocks_progress && !a.acknowledged; });
+}
+
+bool AlarmList::clear(int id, double t_s) {
+  for (Alarm& a : alarms_)
+    if (a.id == id && !a.cleared) {
+      a.cleared = true;
+      a.cleared_t_s = t_s;
+      return true;
+    }
+  return false;
+}
+
+bool AlarmList::shelve(int id, const std::string& who, const std::string& reason,
+                       double until_t_s) {
+  for (Alarm& a : alarms_)
+    if (a.id == id) {
+      a.shelved = true;
+      a.shelved_by = who;
+      a.shelved_reason = reason;
+      a.shelved_until_t_s = until_t_s;
+      return true;
+    }
+  return false;
+}
+
+bool AlarmList::unshelve(int id) {
+  for (Alarm& a : alarms_)
+    if (a.id == id && a.shelved) {
+      a.shelved = false;
+      return true;
+    }
+  return false;
+}
+
+void AlarmList::note_arrival(double t_s) { arrivals_t_s_.push_back(t_s); }
+
+int AlarmList::arrivals_within(double t_s, double window_s) const {
+  // Arrivals are in time order: count back from the newest.
+  int n = 0;
+  for (auto it = arrivals_t_s_.rbegin(); it != arrivals_t_s_.rend(); ++it) {
+    if (*it <= t_s - window_s) break;
+    if (*it <= t_s) ++n;
+  }
+  return n;
 }
 
 void AlarmList::restore(const Alarm& alarm) {

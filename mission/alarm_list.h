@@ -1,6 +1,10 @@
 // AlarmList: warnings as alarms, not log lines. Each alarm has a severity,
 // stays latched until acknowledged, counts repeats instead of duplicating,
-// and remembers who acknowledged it and when.
+// and remembers who acknowledged it and when. As ISA-18.2 separates them, an
+// alarm's condition (active or cleared) is apart from its acknowledgement,
+// and an operator may shelve an alarm for a while, with a reason. The list
+// also counts arrivals, for the flood flag (EEMUA 191: more than 10 in 10
+// minutes is more than one operator can handle).
 #pragma once
 
 #include <optional>
@@ -25,7 +29,19 @@ struct Alarm {
   double acknowledged_t_s = 0;
   // Whether the mission must not go on while it is unacknowledged.
   bool blocks_progress = false;
+  // The condition went away (the robot is back on safe ground, the marker
+  // is found again); a cleared alarm still waits for its acknowledgement.
+  bool cleared = false;
+  double cleared_t_s = 0;
+  // Shelved: out of the operator's way until shelved_until_t_s (mission time).
+  bool shelved = false;
+  std::string shelved_by, shelved_reason;
+  double shelved_until_t_s = 0;
 };
+
+// Flood: more than kFloodAlarms arrivals within kFloodWindowS.
+inline constexpr int kFloodAlarms = 10;
+inline constexpr double kFloodWindowS = 600;
 
 class AlarmList {
  public:
@@ -49,9 +65,18 @@ class AlarmList {
   bool any_blocking() const;
   // Restores an alarm exactly as recorded (replay, resume).
   void restore(const Alarm& alarm);
+  // The condition cleared; false if there is no such active alarm.
+  bool clear(int id, double t_s);
+  bool shelve(int id, const std::string& who, const std::string& reason, double until_t_s);
+  bool unshelve(int id);
+  // An annunciation (a new alarm or a repeat), for the flood count.
+  void note_arrival(double t_s);
+  // Arrivals in (t_s - window_s, t_s].
+  int arrivals_within(double t_s, double window_s) const;
 
  private:
   std::vector<Alarm> alarms_;
+  std::vector<double> arrivals_t_s_;
   int next_id_ = 1;
 };
 

@@ -1,6 +1,8 @@
 // The scripted operator's decisions, one step at a time.
 #include "mission/auto_operator.h"
 
+#include "mission/finish_checks.h"
+
 namespace nadir {
 
 AutoOperator::AutoOperator(Mission& mission, Drive drive, AutoOperatorScript script)
@@ -52,7 +54,12 @@ void AutoOperator::drive_along_path() {
   }
   if (t - track_started_s_ >= script_.track_duration_s) {
     if (drive_) drive_(0, 0);
-    mission_.finish();
+    // The script always ends here; with concerns open that is its explicit
+    // decision, recorded with them.
+    if (finish_concerns(mission_.model()).empty())
+      mission_.finish();
+    else
+      mission_.finish_despite_concerns();
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "engine/analysis/site_analysis.h"
@@ -45,9 +46,38 @@ double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second
 
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
-                                               const CableViewComparison& comparison) {
-  return recommend_site(second.analysis.grid, second.analysis.traversability,
-                        cross_view_cable_hazards(first, second, comparison));
+                                               const CableViewComparison& comparison,
+                                               double keep_from_cables_m) {
+  const std::vector<GroundPoint> hazards = cross_view_cable_hazards(first, second, comparison);
+  const PlaneGrid& grid = second.analysis.grid;
+  Traversability trav = second.analysis.traversability;
+  if (keep_from_cables_m > 0 && !hazards.empty() && trav.largest_region >= 0 &&
+      std::size_t(trav.largest_region) < trav.regions.size()) {
+    // The cells too near a cable leave the region (its boundary moves in).
+    std::vector<int>& cells = trav.regions[std::size_t(trav.largest_region)].cells;
+    std::vector<int> kept;
+    for (int idx : cells) {
+      const CellPlane& c = grid.cells[std::size_t(idx)];
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const GroundPoint& p : hazards)
+        nearest = std::min(nearest, std::hypot(p.x_m - c.centroid_x_m, p.y_m - c.centroid_y_m));
+      if (nearest >= keep_from_cables_m)
+        kept.push_back(idx);
+      else
+        trav.region_of_cell[std::size_t(idx)] = -1;
+    }
+    if (kept.empty() && !cells.empty()) {
+      SiteRecommendation none;
+      char reason[120];
+      std::snprintf(reason, sizeof reason,
+                    "no cell of the largest traversable region is %.2f m from the cables",
+                    keep_from_cables_m);
+      none.reason = reason;
+      return none;
+    }
+    cells = std::move(kept);
+  }
+  return recommend_site(grid, trav, hazards);
 }
 
 }  // namespace nadir

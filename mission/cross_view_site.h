@@ -29,9 +29,13 @@ double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second
                        const CableViewComparison& comparison, int row, int col);
 
 // The recommendation on `second`'s grid with `second`'s cables plus every
-// cable of `first` that the comparison found in view 1 only.
+// cable of `first` that the comparison found in view 1 only. Cells nearer a
+// cable than keep_from_cables_m (by nearest_cable_m, the measure the site
+// check cautions by) are not recommended: the console must not propose a
+// site and then caution against it.
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
-                                               const CableViewComparison& comparison);
+                                               const CableViewComparison& comparison,
+                                               double keep_from_cables_m = 0);
 
 }  // namespace nadir

@@ -32,20 +32,6 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
   return text;
 }
 
-TelemetryRecord telemetry_record(double t_s, const VehicleState& v) {
-  return {t_s,
-          v.pose,
-          v.commanded_yaw_deg,
-          v.link_ok,
-          v.robot_on_ground,
-          v.link.mode,
-          v.link.guided,
-          v.link.armed,
-          v.link.heartbeat_age_s,
-          v.link.message_rate_hz,
-          v.link.loss_percent};
-}
-
 // A frame for the archive: scaled to at most max_width_px, as JPEG.
 std::shared_ptr<const std::vector<std::uint8_t>> encode_frame(const cv::Mat& frame,
                                                               int max_width_px, int quality) {
@@ -134,16 +120,9 @@ void Mission::persist(const MissionEvent& e) {
     store_.record_event(mission_id_, encode_event(e));
 }
 
-void Mission::raise_alarm(const std::string& key, AlarmSeverity severity, const std::string& text,
-                          bool blocks) {
-  const Alarm* open = model_.alarms.open_with_key(key);
-  record(text, ev::AlarmRaised{open ? open->id : model_.alarms.next_id(), key, severity, blocks,
-                               open != nullptr, open ? open->count + 1 : 1});
-}
-
 bool Mission::fire(Trigger trigger, const std::string& why) {
   const auto to = next_state(model_.state, trigger);
-  if (!to) return false;
+  if (!to || model_.outcome == "interrupted") return false;
   record(why, ev::StateChanged{model_.state, *to});
   enter(*to);
   return true;
@@ -169,7 +148,8 @@ void Mission::enter(MissionState state) {
       break;
     case MissionState::Track:
       last_detection_s_ = now_s();
-      robot_cell_ = -1;
+      unsafe_episodes_.reset();
+      last_fix_known_ = false;
       break;
     case MissionState::Done:
     case MissionState::Aborted:
@@ -284,8 +264,8 @@ bool Mission::accept_site() {
 }
 
 bool Mission::override_site(const std::string& reason) {
-  if (model_.state != MissionState::ChooseSite || reason.empty() || model_.site.row < 0)
-    return false;
+  const bool blank = reason.find_first_not_of(" \t\r\n") == std::string::npos;
+  if (model_.state != MissionState::ChooseSite || blank || model_.site.row < 0) return false;
   const auto blockers = site_blockers(model_);
   if (blockers.empty()) return accept_site();
   record(model_.operator_name + " overrode: " + reason,
@@ -293,32 +273,11 @@ bool Mission::override_site(const std::string& reason) {
   return fire(Trigger::SiteOverridden, "Lowering the robot (override)");
 }
 
-bool Mission::acknowledge(int alarm_id) {
-  const Alarm* a = model_.alarms.find(alarm_id);
-  if (!a || a->acknowledged) return false;
-  record(model_.operator_name + " acknowledged: " + a->text,
-         ev::AlarmAcknowledged{alarm_id, model_.operator_name});
-  return true;
-}
-
-bool Mission::acknowledge_all() {
-  bool any = false;
-  for (const Alarm* a : model_.alarms.unacknowledged()) any |= acknowledge(a->id);
-  return any;
-}
-
 bool Mission::abort(const std::string& reason) {
-  if (is_terminal(model_.state)) return false;
+  if (is_terminal(model_.state) || model_.outcome == "interrupted") return false;
   record(model_.operator_name + " aborted the mission: " + reason,
          ev::OperatorDecision{ev::Decision::Abort, reason});
   return fire(Trigger::Abort, "Mission aborted");
-}
-
-bool Mission::finish() {
-  if (model_.state != MissionState::Track) return false;
-  record(model_.operator_name + " finished the mission",
-         ev::OperatorDecision{ev::Decision::Finish, ""});
-  return fire(Trigger::Finish, "Mission completed");
 }
 
 // --- Device side ---------------------------------------------------------------
@@ -332,6 +291,8 @@ void Mission::update() {
   model_.t_s = now_s();
   record_telemetry_if_due();
   record_link_events();
+  unshelve_expired();
+  if (model_.outcome == "interrupted") return;  // quit: nothing acts any more
   collect_capture();
   if (hold_for_link(dt)) return;
   if (capture_pending_) start_capture(std::exchange(capture_pending_, 0));
@@ -361,7 +322,9 @@ void Mission::record_link_events() {
     const bool warning = e.warning;
     const std::string text = e.text, kind = link_event_kind_name(e.kind);
     const bool left_guided = e.kind == LinkEventKind::ModeChanged && warning;
+    const bool regained = e.kind == LinkEventKind::LinkRegained;
     record(text, ev::LinkReport{std::move(e)});
+    if (regained) clear_alarm(alarm_key::kVehicleLinkLost, text);
     if (warning)
       raise_alarm(std::string(alarm_key::kVehicleLink) + ":" + kind, AlarmSeverity::Warning, text);
     // Out of GUIDED the link cancelled the lowering: the operator resumes it.
@@ -478,7 +441,8 @@ void Mission::update_rotate() {
 
 void Mission::on_captures_complete() {
   const ev::SiteProposed proposal =
-      propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching);
+      propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching,
+                   config_.min_cable_distance_m);
   const SiteRecommendation& r = proposal.recommendation;
   record(r.found ? "Proposed site: cell (" + std::to_string(r.row) + ", " + std::to_string(r.col) +
                        ")" + format(", %.2f m clear", r.clearance_m)
@@ -555,6 +519,7 @@ void Mission::update_lower() {
 
 void Mission::update_track() {
   collect_track();
+  if (model_.robot_lost) act_on_search(search_.update(now_s(), vehicle_.pose, link_ready()));
   if (!devices_.tracker || track_work_) return;
   if (now_s() - last_track_request_s_ < config_.control_period_s) return;
   last_track_request_s_ = now_s();
@@ -585,50 +550,15 @@ void Mission::collect_track() {
                 "Nadir camera lost: " + result.observation.error().message);
     return;
   }
+  clear_alarm(alarm_key::kCameraLost, "Nadir camera back");
   const TrackObservation& obs = *result.observation;
   if (result.jpeg) record("", ev::NadirFrame{result.jpeg, obs.frame_bgr});
   record_track_sample(obs);
   // Keep the robot under the UAV. The command is relative, deadbanded and
-  // rate-limited by the tracker, and winds down to zero when the tag is lost.
-  if (link_ready()) devices_.vehicle->command_centering(obs.command_north_m, obs.command_east_m);
-}
-
-void Mission::record_track_sample(const TrackObservation& obs) {
-  TrackSampleRecord s;
-  s.t_s = now_s();
-  s.detected = obs.detected;
-  s.range_m = obs.range_m;
-  s.offset_x_m = obs.offset_x_m;
-  s.offset_y_m = obs.offset_y_m;
-  s.north_m = obs.north_m;
-  s.east_m = obs.east_m;
-  s.command_north_m = obs.command_north_m;
-  s.command_east_m = obs.command_east_m;
-  std::string unsafe;
-  if (obs.detected) {
-    const CaptureOutcome* c = model_.site_capture();
-    const RobotCell cell = locate_robot_cell(*c, vehicle_.pose, obs.north_m, obs.east_m);
-    s.cell_row = cell.row;
-    s.cell_col = cell.col;
-    const int index = cell.row >= 0 ? cell.row * c->analysis.grid.cols + cell.col : -1;
-    if (index != robot_cell_ && index >= 0) {
-      robot_cell_ = index;
-      unsafe = unsafe_moves_text(c->analysis, cell.row, cell.col);
-    }
-  }
-  record("", ev::TrackSample{s, obs.frame_bgr});
-  if (obs.detected) {
-    last_detection_s_ = s.t_s;
-    if (model_.robot_lost) record("Robot's marker found again", ev::TrackRegained{});
-    if (!unsafe.empty())
-      raise_alarm(alarm_key::with(alarm_key::kUnsafeMove, robot_cell_), AlarmSeverity::Warning,
-                  unsafe);
-  } else if (!model_.robot_lost && s.t_s - last_detection_s_ > config_.track_lost_after_s) {
-    record(format("Robot track lost: no marker for %.1f s", s.t_s - last_detection_s_),
-           ev::TrackLost{last_detection_s_});
-    raise_alarm(alarm_key::kTrackLost, AlarmSeverity::Caution,
-                format("Robot track lost: no marker for %.1f s", s.t_s - last_detection_s_));
-  }
+  // rate-limited by the tracker. While the robot is lost the search flies
+  // the UAV instead (mission_track.cpp).
+  if (link_ready() && !model_.robot_lost && obs.detected)
+    devices_.vehicle->command_centering(obs.command_north_m, obs.command_east_m);
 }
 
 Status Mission::resume(const RecordedMission& recorded) {

@@ -13,12 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "mission/alarm_episodes.h"
 #include "mission/clock.h"
 #include "mission/mission_config.h"
 #include "mission/mission_control.h"
 #include "mission/mission_model.h"
 #include "mission/mission_store.h"
 #include "mission/recorded_mission.h"
+#include "mission/robot_search.h"
 #include "mission/site_checks.h"
 
 namespace nadir {
@@ -56,7 +58,12 @@ class Mission final : public MissionControl {
   bool set_analysis_params(const AnalysisParams& params) override;
   std::string operator_name() const override { return model_.operator_name; }
   bool set_operator_name(const std::string& name) override;
-  bool finish();
+  bool shelve(int alarm_id, const std::string& reason, double duration_s) override;
+  bool unshelve(int alarm_id) override;
+  bool finish() override;
+  bool finish_despite_concerns() override;
+  bool interrupt(const std::string& reason) override;
+  bool take_over_search() override;
 
   // Steps the vehicle, records its telemetry, collects finished work, checks
   // timeouts.
@@ -88,8 +95,13 @@ class Mission final : public MissionControl {
   void persist(const MissionEvent& event);
   bool fire(Trigger trigger, const std::string& why);
   void enter(MissionState state);
-  void raise_alarm(const std::string& key, AlarmSeverity severity, const std::string& text,
-                   bool blocks = false);
+  // Returns the alarm's id.
+  int raise_alarm(const std::string& key, AlarmSeverity severity, const std::string& text,
+                  bool blocks = false);
+  // Clears the newest active alarm of the key, if any.
+  void clear_alarm(const std::string& key, const std::string& why);
+  void unshelve_expired();
+  void finish_mission(std::vector<std::string> facts);
   double now_s() const;
 
   void record_telemetry_if_due();
@@ -108,6 +120,10 @@ class Mission final : public MissionControl {
   void choose_recommended_site();
   bool select_site(int row, int col, ev::ChosenBy by);
   void record_track_sample(const TrackObservation& obs);
+  void update_unsafe_episode();
+  void on_robot_lost(double since_s);
+  void on_robot_found();
+  void act_on_search(const RobotSearch::Action& action);
 
   MissionDevices devices_;
   MissionStore& store_;
@@ -138,7 +154,11 @@ class Mission final : public MissionControl {
   double last_track_request_s_ = -1e9;
   double last_detection_s_ = 0;
   double last_frame_archived_s_ = -1e9;
-  int robot_cell_ = -1;
+  // The robot's last fix in the world frame (the search is centred there).
+  bool last_fix_known_ = false;
+  WorldPoint last_fix_;
+  UnsafeMoveEpisodes unsafe_episodes_{config_.unsafe_move_clear_s};
+  RobotSearch search_{config_};
 
   std::unique_ptr<CaptureWork> capture_work_;
   std::unique_ptr<TrackWork> track_work_;

@@ -22,6 +22,24 @@ struct MissionConfig {
   double min_cable_distance_m = 0.3;
   double lower_timeout_s = 120;  // no touch-down by then: caution
   double track_lost_after_s = 2.0;
+  // Unsafe moves raise one alarm per episode (alarm_episodes.h); it clears,
+  // and a new one may be raised, once the robot has been on cells whose
+  // every move is safe for this long. Chosen from the measured curve of
+  // alarms raised against it (README; nadir-cli experiment-alarms).
+  double unsafe_move_clear_s = 5.0;
+  // A lost robot (robot_search.h): the UAV holds over the last fix for
+  // search_after_s, then flies an expanding square of this leg spacing
+  // (under the nadir camera's half footprint at the mission altitude, about
+  // 0.85 m, so the strips overlap) with every waypoint within the radius.
+  // A leg is flown when the UAV is within search_arrival_m of its end, or
+  // after search_leg_timeout_s.
+  double search_after_s = 3.0;
+  double search_radius_m = 2.0;
+  double search_leg_spacing_m = 0.8;
+  double search_arrival_m = 0.15;
+  double search_leg_timeout_s = 15;
+  // The longest an operator may shelve an alarm for.
+  double max_shelve_s = 1800;
   double control_period_s = 0.1;  // how often the vehicle is stepped and tracked
   // What the archive keeps for the replay: the vehicle's telemetry at this
   // period, and while tracking a nadir frame at this period, scaled down to

@@ -31,6 +31,23 @@ class MissionControl {
   virtual bool acknowledge_all() = 0;
   virtual bool abort(const std::string& reason) = 0;
 
+  // Alarm shelving (ISA-18.2): out of the way for duration_s (at most the
+  // mission's max_shelve_s), with a reason that is not blank; recorded.
+  virtual bool shelve(int /*alarm_id*/, const std::string& /*reason*/, double /*duration_s*/) {
+    return false;
+  }
+  virtual bool unshelve(int /*alarm_id*/) { return false; }
+  // Finishing at Track. finish() refuses (and says why in the log) while
+  // finish_concerns(model()) is not empty: the console shows those facts in
+  // its confirmation, and finish_despite_concerns() records the decision
+  // with them.
+  virtual bool finish() { return false; }
+  virtual bool finish_despite_concerns() { return false; }
+  // The console is quit mid-mission: the mission is recorded as interrupted.
+  virtual bool interrupt(const std::string& /*reason*/) { return false; }
+  // The operator takes over from the search for a lost robot (the UAV holds).
+  virtual bool take_over_search() { return false; }
+
   // Settings. The analysis parameters change only before the mission starts
   // (both captures must be analysed alike); the operator's name at any time.
   virtual const AnalysisParams& analysis_params() const = 0;

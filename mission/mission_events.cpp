@@ -77,12 +77,16 @@ const char* decision_name(ev::Decision d) {
       return "abort";
     case ev::Decision::CloseInterrupted:
       return "close_interrupted";
+    case ev::Decision::Interrupt:
+      return "interrupt";
+    case ev::Decision::TakeOverSearch:
+      return "take_over_search";
   }
   return "start";
 }
 
 ev::Decision decision_from_name(const std::string& name) {
-  for (int d = 0; d <= int(ev::Decision::CloseInterrupted); ++d)
+  for (int d = 0; d <= int(ev::Decision::TakeOverSearch); ++d)
     if (name == decision_name(ev::Decision(d))) return ev::Decision(d);
   throw DecodeError{"unknown decision \"" + name + "\""};
 }
@@ -109,6 +113,28 @@ ev::LowerPhase lower_phase_from_name(const std::string& name) {
   throw DecodeError{"unknown lowering phase \"" + name + "\""};
 }
 
+const char* search_phase_name(ev::SearchPhase p) {
+  switch (p) {
+    case ev::SearchPhase::None:
+      return "none";
+    case ev::SearchPhase::Holding:
+      return "holding";
+    case ev::SearchPhase::Leg:
+      return "leg";
+    case ev::SearchPhase::Exhausted:
+      return "exhausted";
+    case ev::SearchPhase::Ended:
+      return "ended";
+  }
+  return "none";
+}
+
+ev::SearchPhase search_phase_from_name(const std::string& name) {
+  for (int p = 0; p <= int(ev::SearchPhase::Ended); ++p)
+    if (name == search_phase_name(ev::SearchPhase(p))) return ev::SearchPhase(p);
+  throw DecodeError{"unknown search phase \"" + name + "\""};
+}
+
 // --- Each kind: name, class, and its data -------------------------------------
 
 template <typename T>
@@ -133,6 +159,9 @@ NADIR_EVENT_KIND(SiteOverridden, "site_overridden", Override);
 NADIR_EVENT_KIND(LowerProgress, "lower_progress", Note);
 NADIR_EVENT_KIND(AlarmRaised, "alarm_raised", Alarm);
 NADIR_EVENT_KIND(AlarmAcknowledged, "alarm_acknowledged", Acknowledge);
+NADIR_EVENT_KIND(AlarmCleared, "alarm_cleared", Note);
+NADIR_EVENT_KIND(AlarmShelved, "alarm_shelved", Decision);
+NADIR_EVENT_KIND(AlarmUnshelved, "alarm_unshelved", Note);
 NADIR_EVENT_KIND(OperatorDecision, "operator_decision", Decision);
 NADIR_EVENT_KIND(OperatorChanged, "operator_changed", Decision);
 NADIR_EVENT_KIND(SettingsChanged, "settings_changed", Decision);
@@ -141,6 +170,7 @@ NADIR_EVENT_KIND(TrackSample, "track_sample", Note);
 NADIR_EVENT_KIND(NadirFrame, "nadir_frame", Note);
 NADIR_EVENT_KIND(TrackLost, "track_lost", Note);
 NADIR_EVENT_KIND(TrackRegained, "track_regained", Note);
+NADIR_EVENT_KIND(RobotSearch, "robot_search", Note);
 NADIR_EVENT_KIND(LinkReport, "vehicle_link", Note);
 NADIR_EVENT_KIND(MissionResumed, "mission_resumed", Note);
 NADIR_EVENT_KIND(Note, "note", Note);
@@ -309,12 +339,33 @@ ev::AlarmAcknowledged from_data(const json& j, Tag<ev::AlarmAcknowledged>) {
   return {field<int>(j, "alarm_id"), field<std::string>(j, "by")};
 }
 
+json to_data(const ev::AlarmCleared& e) { return {{"alarm_id", e.alarm_id}}; }
+ev::AlarmCleared from_data(const json& j, Tag<ev::AlarmCleared>) {
+  return {field<int>(j, "alarm_id")};
+}
+
+json to_data(const ev::AlarmShelved& e) {
+  return {{"alarm_id", e.alarm_id}, {"by", e.by}, {"reason", e.reason}, {"until_t_s", e.until_t_s}};
+}
+ev::AlarmShelved from_data(const json& j, Tag<ev::AlarmShelved>) {
+  return {field<int>(j, "alarm_id"), field<std::string>(j, "by"), field<std::string>(j, "reason"),
+          field<double>(j, "until_t_s")};
+}
+
+json to_data(const ev::AlarmUnshelved& e) { return {{"alarm_id", e.alarm_id}}; }
+ev::AlarmUnshelved from_data(const json& j, Tag<ev::AlarmUnshelved>) {
+  return {field<int>(j, "alarm_id")};
+}
+
 json to_data(const ev::OperatorDecision& e) {
-  return {{"decision", decision_name(e.decision)}, {"reason", e.reason}};
+  json j = {{"decision", decision_name(e.decision)}, {"reason", e.reason}};
+  if (!e.facts.empty()) j["facts"] = e.facts;
+  return j;
 }
 ev::OperatorDecision from_data(const json& j, Tag<ev::OperatorDecision>) {
   return {decision_from_name(field<std::string>(j, "decision")),
-          field_or<std::string>(j, "reason", "")};
+          field_or<std::string>(j, "reason", ""),
+          field_or<std::vector<std::string>>(j, "facts", {})};
 }
 
 json to_data(const ev::OperatorChanged& e) { return {{"from", e.from}, {"to", e.to}}; }
@@ -329,8 +380,42 @@ ev::SettingsChanged from_data(const json& j, Tag<ev::SettingsChanged>) {
   return {analysis_field(j, "analysis")};
 }
 
-json to_data(const ev::TrackLost& e) { return {{"since_s", e.since_s}}; }
-ev::TrackLost from_data(const json& j, Tag<ev::TrackLost>) { return {field<double>(j, "since_s")}; }
+json to_data(const ev::TrackLost& e) {
+  json j = {{"since_s", e.since_s}};
+  if (e.position_known) {
+    j["east_m"] = e.east_m;
+    j["north_m"] = e.north_m;
+  }
+  return j;
+}
+ev::TrackLost from_data(const json& j, Tag<ev::TrackLost>) {
+  ev::TrackLost e{field<double>(j, "since_s")};
+  e.position_known = j.contains("east_m");
+  if (e.position_known) {
+    e.east_m = field<double>(j, "east_m");
+    e.north_m = field<double>(j, "north_m");
+  }
+  return e;
+}
+
+json to_data(const ev::RobotSearch& e) {
+  return {{"phase", search_phase_name(e.phase)},
+          {"leg", e.leg},
+          {"legs", e.legs},
+          {"centre_east_m", e.centre_east_m},
+          {"centre_north_m", e.centre_north_m},
+          {"target_east_m", e.target_east_m},
+          {"target_north_m", e.target_north_m}};
+}
+ev::RobotSearch from_data(const json& j, Tag<ev::RobotSearch>) {
+  return {search_phase_from_name(field<std::string>(j, "phase")),
+          field<int>(j, "leg"),
+          field<int>(j, "legs"),
+          field<double>(j, "centre_east_m"),
+          field<double>(j, "centre_north_m"),
+          field<double>(j, "target_east_m"),
+          field<double>(j, "target_north_m")};
+}
 
 json to_data(const ev::LinkReport& r) {
   const VehicleLinkEvent& e = r.event;

@@ -103,6 +103,20 @@ struct AlarmAcknowledged {
   int alarm_id = 0;
   std::string by;
 };
+// The alarm's condition went away (the text says why); it may still wait
+// for its acknowledgement.
+struct AlarmCleared {
+  int alarm_id = 0;
+};
+// Out of the operator's way until until_t_s (mission time), with a reason.
+struct AlarmShelved {
+  int alarm_id = 0;
+  std::string by, reason;
+  double until_t_s = 0;
+};
+struct AlarmUnshelved {  // the shelving expired or was lifted
+  int alarm_id = 0;
+};
 enum class Decision {
   Start,
   RetryCapture,
@@ -110,11 +124,16 @@ enum class Decision {
   ResumeLowering,
   Finish,
   Abort,
-  CloseInterrupted
+  CloseInterrupted,
+  Interrupt,      // the console was quit mid-mission
+  TakeOverSearch  // the operator stopped the search for a lost robot
 };
 struct OperatorDecision {
   Decision decision = Decision::Start;
-  std::string reason;  // Abort
+  std::string reason;  // Abort, Interrupt, a Finish despite open concerns
+  // What the operator decided despite (Finish: "the robot's tag is not
+  // acquired", "warning open: ..."); empty when nothing stood against it.
+  std::vector<std::string> facts = {};
 };
 struct OperatorChanged {
   std::string from, to;
@@ -137,6 +156,20 @@ struct NadirFrame {
 };
 struct TrackLost {
   double since_s = 0;  // mission time of the last detection
+  // Where the robot was then (world frame): the search is centred there.
+  bool position_known = false;
+  double east_m = 0, north_m = 0;
+};
+// The search for a lost robot (robot_search.h): the UAV holds over the last
+// fix, then flies an expanding square around it, one leg at a time, until
+// the marker is found again, the pattern is flown, or the operator takes over.
+enum class SearchPhase { None, Holding, Leg, Exhausted, Ended };
+struct RobotSearch {
+  SearchPhase phase = SearchPhase::None;
+  int leg = 0;                                   // 1.. while flying legs
+  int legs = 0;                                  // of the pattern
+  double centre_east_m = 0, centre_north_m = 0;  // world frame
+  double target_east_m = 0, target_north_m = 0;  // where the UAV is going now
 };
 struct TrackRegained {};
 // What the vehicle link did: a command sent, acknowledged, rejected, timed
@@ -155,9 +188,10 @@ using EventPayload =
     std::variant<ev::MissionOpened, ev::StateChanged, ev::CaptureStarted, ev::CaptureFailed,
                  ev::CaptureAnalysed, ev::RotationCommanded, ev::SiteProposed, ev::SiteChosen,
                  ev::SiteRefused, ev::SiteAccepted, ev::SiteOverridden, ev::LowerProgress,
-                 ev::AlarmRaised, ev::AlarmAcknowledged, ev::OperatorDecision, ev::OperatorChanged,
-                 ev::SettingsChanged, ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost,
-                 ev::TrackRegained, ev::LinkReport, ev::MissionResumed, ev::Note>;
+                 ev::AlarmRaised, ev::AlarmAcknowledged, ev::AlarmCleared, ev::AlarmShelved,
+                 ev::AlarmUnshelved, ev::OperatorDecision, ev::OperatorChanged, ev::SettingsChanged,
+                 ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost, ev::TrackRegained,
+                 ev::RobotSearch, ev::LinkReport, ev::MissionResumed, ev::Note>;
 
 struct MissionEvent {
   double t_s = 0;  // mission time

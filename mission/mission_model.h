@@ -56,15 +56,26 @@ struct MissionModel {
   ev::LowerProgress lower;  // the lowering step's progress
 
   AlarmList alarms;
+  // More than kFloodAlarms alarms arrived within kFloodWindowS (alarm_list.h).
+  bool alarm_flood = false;
   VehicleState vehicle;     // the latest telemetry
   double vehicle_t_s = -1;  // its time (-1: none yet)
 
+  // Every tracking sample. A sample's range, offsets and cell are only
+  // meaningful when `detected` (its validity flag); when it is not, show
+  // them as unknown and use last_fix, with its age.
   std::vector<TrackSampleRecord> track;
-  bool robot_lost = false;        // no marker for longer than the mission allows
-  double robot_lost_since_s = 0;  // time of the last detection before the loss
-  cv::Mat nadir_frame;            // the latest tracking frame (may be empty)
+  std::optional<TrackSampleRecord> last_fix;  // the latest sample with the marker detected
+  bool robot_lost = false;                    // no marker for longer than the mission allows
+  double robot_lost_since_s = 0;              // time of the last detection before the loss
+  ev::RobotSearch search;                     // the search for the lost robot (phase None: none)
+  cv::Mat nadir_frame;                        // the latest tracking frame (may be empty)
   std::shared_ptr<const std::vector<std::uint8_t>> nadir_frame_jpeg;  // as archived
   double nadir_frame_t_s = -1;
+
+  // "in progress", "completed", "aborted" or "interrupted" (quit mid-mission),
+  // as the missions table has it.
+  std::string outcome = "in progress";
 
   std::vector<MissionEvent> log;  // every event but samples and frames
 

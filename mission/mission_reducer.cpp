@@ -17,7 +17,11 @@ struct Reducer {
     m.analysis_params = o.analysis;
     m.rotation_deg = o.rotation_deg;
   }
-  void operator()(const ev::StateChanged& s) { m.state = s.to; }
+  void operator()(const ev::StateChanged& s) {
+    m.state = s.to;
+    if (s.to == MissionState::Done) m.outcome = "completed";
+    if (s.to == MissionState::Aborted) m.outcome = "aborted";
+  }
   void operator()(const ev::CaptureStarted& c) {
     m.busy = capture_busy_text(c.capture_index);
     m.capture_failed = false;
@@ -56,9 +60,20 @@ struct Reducer {
     a.text = e.text;
     a.count = r.count;
     a.last_raised_t_s = e.t_s;
+    a.cleared = false;  // the condition is back
     m.alarms.restore(a);
+    m.alarms.note_arrival(e.t_s);
   }
   void operator()(const ev::AlarmAcknowledged& k) { m.alarms.acknowledge(k.alarm_id, k.by, e.t_s); }
+  void operator()(const ev::AlarmCleared& c) { m.alarms.clear(c.alarm_id, e.t_s); }
+  void operator()(const ev::AlarmShelved& s) {
+    m.alarms.shelve(s.alarm_id, s.by, s.reason, s.until_t_s);
+  }
+  void operator()(const ev::AlarmUnshelved& u) { m.alarms.unshelve(u.alarm_id); }
+  void operator()(const ev::OperatorDecision& d) {
+    if (d.decision == ev::Decision::Interrupt || d.decision == ev::Decision::CloseInterrupted)
+      m.outcome = "interrupted";
+  }
   void operator()(const ev::OperatorChanged& o) { m.operator_name = o.to; }
   void operator()(const ev::SettingsChanged& s) { m.analysis_params = s.analysis; }
   void operator()(const ev::Telemetry& t) {
@@ -67,6 +82,7 @@ struct Reducer {
   }
   void operator()(const ev::TrackSample& s) {
     m.track.push_back(s.sample);
+    if (s.sample.detected) m.last_fix = s.sample;
     if (!s.frame.empty()) {
       m.nadir_frame = s.frame;
       m.nadir_frame_t_s = e.t_s;
@@ -83,11 +99,11 @@ struct Reducer {
     m.robot_lost_since_s = l.since_s;
   }
   void operator()(const ev::TrackRegained&) { m.robot_lost = false; }
+  void operator()(const ev::RobotSearch& s) { m.search = s; }
 
   // Kinds that only go into the log: the text says it all.
   void operator()(const ev::SiteRefused&) {}
   void operator()(const ev::SiteAccepted&) {}
-  void operator()(const ev::OperatorDecision&) {}
   void operator()(const ev::MissionResumed&) {}
   void operator()(const ev::LinkReport&) {}
   void operator()(const ev::Note&) {}
@@ -102,6 +118,8 @@ std::string capture_busy_text(int capture_index) {
 void apply(MissionModel& m, const MissionEvent& e) {
   m.t_s = std::max(m.t_s, e.t_s);
   std::visit(Reducer{m, e}, e.what);
+  // Every event moves the clock (telemetry at 10 Hz): the flood ends on time.
+  m.alarm_flood = m.alarms.arrivals_within(m.t_s, kFloodWindowS) > kFloodAlarms;
   if (is_logged(e.what)) m.log.push_back(e);
 }
 

@@ -9,7 +9,9 @@
 
 namespace nadir {
 
+// keep_from_cables_m: see recommend_site_across_views (0: old archives,
+// proposed before the mission kept that distance).
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match);
+                              CableMatchParams match, double keep_from_cables_m = 0);
 
 }  // namespace nadir

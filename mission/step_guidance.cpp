@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "mission/alarm_keys.h"
+#include "mission/finish_checks.h"
 #include "mission/site_checks.h"
 
 namespace nadir {
@@ -14,6 +15,26 @@ std::string format(const char* fmt, double a, double b = 0) {
   char text[200];
   std::snprintf(text, sizeof text, fmt, a, b);
   return text;
+}
+
+// ROBOT LOST: what the UAV is doing about it.
+std::string lost_robot_text(const MissionModel& m) {
+  const double ago_s = m.last_fix ? m.t_s - m.last_fix->t_s : m.t_s - m.robot_lost_since_s;
+  const std::string lost = format("ROBOT LOST (last fix %.1f s ago): ", ago_s);
+  switch (m.search.phase) {
+    case ev::SearchPhase::Holding:
+      return lost + "the UAV holds over the last fix, then searches around it.";
+    case ev::SearchPhase::Leg:
+      return lost + format("the UAV is searching, leg %.0f of %.0f.", m.search.leg, m.search.legs);
+    case ev::SearchPhase::Exhausted:
+      return lost +
+             "the search found nothing; take over: drive the robot back into view or fly the UAV.";
+    case ev::SearchPhase::Ended:
+      return lost + "the operator has taken over the search.";
+    case ev::SearchPhase::None:
+      break;
+  }
+  return lost + "no search.";
 }
 
 bool alarm_open(const MissionModel& m, const std::string& key) {
@@ -96,10 +117,13 @@ StepGuidance live_guidance(const MissionModel& m) {
     case MissionState::Track:
       g.title = "6. Track";
       g.instruction =
-          m.track.empty() || !m.track.back().detected
+          m.robot_lost ? lost_robot_text(m)
+          : m.track.empty() || !m.track.back().detected
               ? std::string("Looking for the robot's marker.")
               : format("Robot at %.2f m, offset %.2f m. Keep it in view.", m.track.back().range_m,
                        std::hypot(m.track.back().north_m, m.track.back().east_m));
+      for (const std::string& c : finish_concerns(m))
+        g.blocking.push_back("finishing now is your decision: " + c);
       g.next = "Finish the mission";
       g.primary_label = "Finish mission";
       g.primary_enabled = true;
@@ -116,6 +140,7 @@ StepGuidance live_guidance(const MissionModel& m) {
 }
 
 // The replay's words: what the mission was doing, not what to press.
+// (lost_robot_text is shared: it says what the UAV does.)
 std::string replay_instruction(const MissionModel& m) {
   switch (m.state) {
     case MissionState::Idle:
@@ -138,6 +163,7 @@ std::string replay_instruction(const MissionModel& m) {
       return format("Lowering the robot: %.2f m of tether out, altitude %.2f m.",
                     m.vehicle.pose.tether_m, m.vehicle.pose.altitude_m);
     case MissionState::Track:
+      if (m.robot_lost) return lost_robot_text(m);
       return m.track.empty() || !m.track.back().detected
                  ? std::string("Looking for the robot's marker.")
                  : format("Robot at %.2f m, offset %.2f m.", m.track.back().range_m,

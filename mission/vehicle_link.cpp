@@ -63,4 +63,18 @@ const char* link_event_kind_name(LinkEventKind kind) {
   return "?";
 }
 
+TelemetryRecord telemetry_record(double t_s, const VehicleState& v) {
+  return {t_s,
+          v.pose,
+          v.commanded_yaw_deg,
+          v.link_ok,
+          v.robot_on_ground,
+          v.link.mode,
+          v.link.guided,
+          v.link.armed,
+          v.link.heartbeat_age_s,
+          v.link.message_rate_hz,
+          v.link.loss_percent};
+}
+
 }  // namespace nadir

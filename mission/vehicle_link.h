@@ -65,6 +65,8 @@ struct VehicleState {
 bool link_usable(const VehicleState& state);
 // Why not, in plain words ("" when usable).
 std::string link_unusable_reason(const VehicleState& state);
+// The telemetry row the archive keeps of a state.
+TelemetryRecord telemetry_record(double t_s, const VehicleState& state);
 
 enum class VehicleCommand { Yaw, WinchLower, WinchStop, WinchRetract, Move };
 const char* vehicle_command_name(VehicleCommand command);

@@ -75,7 +75,7 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
   const StepGuidance g = step_guidance(m);
   std::fprintf(stderr,
                "  [Enter] %s | ack | cell R C | override REASON | drive F T | wait S | "
-               "abort REASON | help\n> ",
+               "finish | abort REASON | help\n> ",
                g.primary_label.empty() ? "wait" : g.primary_label.c_str());
   std::string line;
   if (!std::getline(std::cin, line)) return false;
@@ -95,6 +95,11 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
   } else if (command == "override") {
     if (!mission.override_site(rest))
       std::fprintf(stderr, "  override needs a reason and a site\n");
+  } else if (command == "finish") {
+    // Enter finishes only with the tag in view and no warning open; this is
+    // the explicit decision despite them (recorded with them).
+    if (!mission.finish() && !mission.finish_despite_concerns())
+      std::fprintf(stderr, "  the mission can only be finished while tracking\n");
   } else if (command == "abort") {
     mission.abort(rest.empty() ? "operator abort" : rest);
   } else if (command == "drive") {
@@ -104,7 +109,8 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
   } else if (command != "wait") {
     std::fprintf(stderr,
                  "  commands: Enter = primary action; ack; cell R C; override REASON; "
-                 "drive FORWARD_M_S TURN_DEG_S; wait SECONDS; abort REASON\n");
+                 "drive FORWARD_M_S TURN_DEG_S; wait SECONDS; finish (despite open "
+                 "warnings or a lost tag); abort REASON\n");
   }
   return true;
 }

@@ -17,14 +17,19 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
     hidden += a.key.rfind("hidden-cable", 0) == 0;
     warnings += 1;
   }
+  // Alarm annunciations (new alarms and repeats) while tracking: the figure
+  // the alarm management is measured by (README, experiment-alarms).
+  int tracking_alarms = 0;
+  for (const MissionEvent& e : m.log)
+    tracking_alarms +=
+        e.state == MissionState::Track && std::holds_alternative<ev::AlarmRaised>(e.what);
   for (const TrackSampleRecord& s : m.track) {
     if (!s.detected) continue;
     ++detected;
     range_sum += s.range_m;
     max_offset = std::max(max_offset, std::hypot(s.north_m, s.east_m));
   }
-  const bool completed = m.state == MissionState::Done;
-  return {{"outcome", completed ? "completed" : "aborted"},
+  return {{"outcome", m.outcome},
           {"mission_id", mission.mission_id()},
           {"archive", archive},
           {"duration_s", m.t_s},
@@ -37,6 +42,7 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
           {"measured_rotation_deg", m.measured_rotation_deg},
           {"hidden_cable_warnings", hidden},
           {"alarms", warnings},
+          {"alarms_raised_while_tracking", tracking_alarms},
           {"track",
            {{"samples", m.track.size()},
             {"detected", detected},

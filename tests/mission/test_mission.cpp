@@ -239,7 +239,7 @@ TEST_F(MissionTest, CameraLossDuringTrackingIsAnAlarmAndTheMissionGoesOn) {
   EXPECT_GT(mission->model().track.size(), before) << "tracking resumes when the camera is back";
 }
 
-TEST_F(MissionTest, LostTrackRaisesACaution) {
+TEST_F(MissionTest, LostTrackRaisesAWarning) {
   stereo.has_cable = false;
   reach_choose_site();
   ASSERT_TRUE(mission->confirm());
@@ -248,7 +248,7 @@ TEST_F(MissionTest, LostTrackRaisesACaution) {
   ASSERT_TRUE(run_until(
       [&] {
         for (const Alarm* a : mission->model().alarms.unacknowledged())
-          if (a->key == "track-lost") return true;
+          if (a->key == "track-lost") return a->severity == AlarmSeverity::Warning;
         return false;
       },
       5));

@@ -79,7 +79,12 @@ inline void diff_alarms(ModelDiff& d, const AlarmList& a, const AlarmList& b) {
         .field(n + ".acknowledged", x.acknowledged, y.acknowledged)
         .field(n + ".acknowledged_by", x.acknowledged_by, y.acknowledged_by)
         .field(n + ".acknowledged_t_s", x.acknowledged_t_s, y.acknowledged_t_s)
-        .field(n + ".blocks_progress", x.blocks_progress, y.blocks_progress);
+        .field(n + ".blocks_progress", x.blocks_progress, y.blocks_progress)
+        .field(n + ".cleared", x.cleared, y.cleared)
+        .field(n + ".cleared_t_s", x.cleared_t_s, y.cleared_t_s)
+        .field(n + ".shelved", x.shelved, y.shelved)
+        .field(n + ".shelved_reason", x.shelved_reason, y.shelved_reason)
+        .field(n + ".shelved_until_t_s", x.shelved_until_t_s, y.shelved_until_t_s);
   }
 }
 
@@ -139,7 +144,15 @@ inline std::string model_difference(const MissionModel& a, const MissionModel& b
       .field("vehicle.link_ok", a.vehicle.link_ok, b.vehicle.link_ok)
       .field("vehicle.robot_on_ground", a.vehicle.robot_on_ground, b.vehicle.robot_on_ground)
       .field("vehicle_t_s", a.vehicle_t_s, b.vehicle_t_s)
-      .field("robot_lost", a.robot_lost, b.robot_lost);
+      .field("robot_lost", a.robot_lost, b.robot_lost)
+      .field("robot_lost_since_s", a.robot_lost_since_s, b.robot_lost_since_s)
+      .field("last_fix present", a.last_fix.has_value(), b.last_fix.has_value())
+      .field("last_fix.t_s", a.last_fix ? a.last_fix->t_s : -1, b.last_fix ? b.last_fix->t_s : -1)
+      .field("search.phase", int(a.search.phase), int(b.search.phase))
+      .field("search.leg", a.search.leg, b.search.leg)
+      .field("search.target_east_m", a.search.target_east_m, b.search.target_east_m)
+      .field("alarm_flood", a.alarm_flood, b.alarm_flood)
+      .field("outcome", a.outcome, b.outcome);
   diff_track(d, a.track, b.track);
   d.field("log.size", a.log.size(), b.log.size());
   for (std::size_t i = 0; i < a.log.size() && i < b.log.size(); ++i)
