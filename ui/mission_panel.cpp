@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "mission/finish_checks.h"
 #include "mission/step_guidance.h"
 #include "ui/confirm_policy.h"
 #include "ui/step_list.h"
@@ -89,6 +90,16 @@ bool MissionPanel::primary(MissionControl& mission) {
   return mission.confirm();
 }
 
+// A held primary: at Track the hold was given with the finish concerns on
+// screen, so it finishes despite them (recorded with them).
+void MissionPanel::confirm_held(MissionControl& mission) {
+  const MissionModel& m = mission.model();
+  if (m.state == MissionState::Track && !finish_concerns(m).empty())
+    mission.finish_despite_concerns();
+  else
+    mission.confirm();
+}
+
 void MissionPanel::draw(MissionControl& mission, const Rect& r, const PanelKeys& keys) {
   begin_panel("Mission", r);
   const float line = ImGui::GetTextLineHeightWithSpacing();
@@ -159,7 +170,7 @@ void MissionPanel::draw_actions(MissionControl& mission, const PanelKeys& keys) 
   if (hold) {
     if (primary_hold_.draw("primary", hold_label(m, g), {w, kPrimaryH}, IM_COL32(40, 150, 70, 255),
                            g.primary_enabled && !dialog_open(), keys.enter))
-      mission.confirm();
+      confirm_held(mission);
   } else {
     ImGui::BeginDisabled(!has_primary || !g.primary_enabled);
     ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.16f, 0.45f, 0.22f, 1));

@@ -29,6 +29,7 @@ class MissionPanel {
   void close_dialogs() { close_requested_ = true; }
 
  private:
+  static void confirm_held(MissionControl& mission);
   void draw_guidance(MissionControl& mission);
   void draw_actions(MissionControl& mission, const PanelKeys& keys);
   void draw_abort_dialog(MissionControl& mission, const PanelKeys& keys);

@@ -19,13 +19,14 @@ bool QuitDialog::draw(MissionControl& mission, const PanelKeys& keys) {
   const MissionModel& m = mission.model();
   ImGui::Text("The mission is at step %s and has not ended.", mission_state_name(m.state));
   ImGui::TextColored(kAmberText,
-                     "Quitting ends it: the archive records it as aborted, reason \"%s\".",
+                     "Quitting ends it: the archive records it as interrupted, reason \"%s\".",
                      kOperatorQuitReason);
   ImGui::TextUnformatted("The robot and the UAV stay where they are.");
   bool confirmed = false;
   if (hold_.draw("quit", "end the mission and quit  [Enter]", {460, 36}, IM_COL32(200, 50, 50, 255),
                  true, keys.enter)) {
-    confirmed = mission.abort(kOperatorQuitReason) || is_terminal(mission.model().state);
+    confirmed = mission.interrupt(kOperatorQuitReason) || is_terminal(mission.model().state) ||
+                mission.model().outcome == "interrupted";
     ImGui::CloseCurrentPopup();
     shown_ = false;
   }

@@ -4,8 +4,8 @@
 # tracking panel shows "--" for range and offsets, "ROBOT LOST" and no
 # centering command, and the red banner is at the top of the window; then
 # Ctrl+Q mid-mission asks, and held to confirm ends the mission: the archive
-# says aborted, reason "operator quit" (the console has no "interrupted"
-# ending to offer). Prints the console's FPS while tracking.
+# says interrupted, reason "operator quit". Prints the console's FPS while
+# tracking.
 #
 # Usage: gui_lost_quit_test.sh BUILD_DIR. Screenshots go to
 # BUILD_DIR/gui-artifacts/lost-quit/. Exit 0 passed, 1 failed, 77 skipped.
@@ -79,7 +79,7 @@ wait_exit
 fps=$(grep -o '[0-9]* FPS' "$ART/nadir.log" | tail -n 1)
 log "FPS while tracking (1024x700, Xvfb, software GL): $fps"
 outcome=$(sql "SELECT outcome FROM missions WHERE id = $MISSION")
-[[ $outcome == aborted ]] || fail "mission $MISSION outcome '$outcome' after a confirmed quit, want aborted"
+[[ $outcome == interrupted ]] || fail "mission $MISSION outcome '$outcome' after a confirmed quit, want interrupted"
 reason=$(sql "SELECT COUNT(*) FROM events WHERE mission_id = $MISSION AND kind = 'operator_decision'
   AND json_extract(data_json, '\$.reason') = 'operator quit'")
 [[ $reason -eq 1 ]] || fail "no operator decision with the reason 'operator quit' in the archive"
