@@ -260,7 +260,13 @@ Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()
     auto again = db.query_int("PRAGMA user_version");
     if (!again) return again.error();
     if (*again == 0) {
+      // Created and migrated in one transaction: a reader never sees a new
+      // archive at an older schema than the one it is recorded in.
       if (auto st = create_v1(db); !st) return Error{st.error().message + " (creating the schema)"};
+      if (auto st = migrate_v1_to_v2(db); !st)
+        return Error{st.error().message + " (creating the schema)"};
+      if (auto st = migrate_v2_to_v3(db, tagger); !st)
+        return Error{st.error().message + " (creating the schema)"};
     }
     if (auto st = tx.commit(); !st) return st;
     id = identify(db);
