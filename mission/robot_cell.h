@@ -17,7 +17,7 @@ struct CaptureGroundFrame {
 CaptureGroundFrame capture_ground_frame(const CaptureOutcome& capture);
 
 struct RobotCell {
-  int row = -1, col = -1;   // -1: outside the analysed area
+  int row = -1, col = -1;           // -1: outside the analysed area
   double cam_x_m = 0, cam_y_m = 0;  // robot in the capture's camera frame
 };
 

@@ -99,7 +99,8 @@ int run_replay(const ReplayOptions& o) {
     samples += std::holds_alternative<ev::TrackSample>(e.what);
     telemetry += std::holds_alternative<ev::Telemetry>(e.what);
   }
-  std::fprintf(out, "Outcome: %s; %.1f s of mission time; %zu track samples, %zu telemetry samples\n",
+  std::fprintf(out,
+               "Outcome: %s; %.1f s of mission time; %zu track samples, %zu telemetry samples\n",
                a.outcome.c_str(), timeline.duration_s(), samples, telemetry);
   if (!o.quiet_timeline) print_timeline(out, timeline);
   if (o.at_s > timeline.duration_s())

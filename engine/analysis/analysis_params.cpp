@@ -50,8 +50,8 @@ bool fits_int(const nlohmann::json& v) {
 Status merge_checked(nlohmann::json& defaults, const nlohmann::json& user, const std::string& path,
                      const std::string& source) {
   if (!user.is_object())
-    return Error{source + ": " + (path.empty() ? "top level" : path) + ": expected an object, found " +
-                 type_name(user)};
+    return Error{source + ": " + (path.empty() ? "top level" : path) +
+                 ": expected an object, found " + type_name(user)};
   for (const auto& [key, value] : user.items()) {
     const std::string where = path.empty() ? key : path + "." + key;
     if (!defaults.contains(key)) return Error{source + ": " + where + ": unknown parameter"};
@@ -62,7 +62,8 @@ Status merge_checked(nlohmann::json& defaults, const nlohmann::json& user, const
     }
     if (!same_kind(target, value))
       return Error{source + ": " + where + ": expected " + type_name(target) +
-                   (target.is_number_integer() ? " (integer)" : "") + ", found " + type_name(value)};
+                   (target.is_number_integer() ? " (integer)" : "") + ", found " +
+                   type_name(value)};
     if (target.is_number_integer() && !fits_int(value))
       return Error{source + ": " + where + ": " + value.dump() + " does not fit an integer"};
     target = value;

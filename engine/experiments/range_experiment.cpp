@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "engine/camera/camera_intrinsics.h"
-#include "engine/tracking/robot_tracker.h"
 #include "engine/experiments/synthetic_nadir_view.h"
+#include "engine/tracking/robot_tracker.h"
 #include "engine/tracking/tag_detector.h"
 
 namespace nadir {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/common/expected.h"
 #include "engine/camera/camera_intrinsics.h"
+#include "engine/common/expected.h"
 #include "engine/tracking/tag_detection.h"
 
 namespace nadir {

@@ -4,8 +4,8 @@
 
 #include <opencv2/core/matx.hpp>
 
-#include "engine/common/expected.h"
 #include "engine/camera/camera_intrinsics.h"
+#include "engine/common/expected.h"
 #include "engine/tracking/tag_detection.h"
 
 namespace nadir {

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "engine/camera/v4l2_stereo_source.h"
 #include "engine/stereo/stereo_calibration.h"
 #include "engine/stereo/stereo_pipeline.h"
-#include "engine/camera/v4l2_stereo_source.h"
 #include "mission/devices.h"
 
 namespace nadir {

@@ -1,10 +1,10 @@
 // A real (or recorded) nadir camera feeding the mission's Track step.
 #include "mission/camera/camera_track_source.h"
 
-#include "engine/common/stopwatch.h"
 #include "engine/camera/image_folder_source.h"
 #include "engine/camera/reconnecting_source.h"
 #include "engine/camera/v4l2_camera.h"
+#include "engine/common/stopwatch.h"
 #include "mission/camera/track_observation.h"
 
 namespace nadir {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "engine/camera/camera_intrinsics.h"
-#include "engine/tracking/centering.h"
 #include "engine/camera/frame_source.h"
+#include "engine/tracking/centering.h"
 #include "engine/tracking/robot_tracker.h"
 #include "mission/devices.h"
 

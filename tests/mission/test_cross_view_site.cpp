@@ -30,7 +30,7 @@ double distance_to_line(const CellPlane& cell, double x_m, double y_m, double or
 TEST(TransferGroundPoint, FollowsTheYawBetweenTheCaptures) {
   CaptureOutcome a, b;
   b.capture.pose.yaw_deg = 90;  // nose from north to east
-  b.capture.pose.east_m = 1;       // and 1 m east
+  b.capture.pose.east_m = 1;    // and 1 m east
   // 1 m to the right of the first camera (east) is right under the second.
   GroundPoint p = transfer_ground_point(a, b, {1, 0});
   EXPECT_NEAR(p.x_m, 0, 1e-9);
