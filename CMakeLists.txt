@@ -22,8 +22,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
-  add_compile_options(-Wno-restrict)
+  # GCC 12 at -O3 reports false -Wrestrict, -Wstringop-* and -Warray-bounds
+  # positives inside std::string's inlined copies (GCC bugs 105329, 105651,
+  # 106199); with precompiled headers they are no longer hidden as coming
+  # from a system header. Real out-of-bounds accesses are caught at run time
+  # by the ASan builds (NADIR_SANITIZE, and the fuzzers in ./dev.sh test).
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread
+                      -Wno-array-bounds)
 endif()
 if(NADIR_WERROR)
   add_compile_options(-Werror)
@@ -55,6 +60,22 @@ function(nadir_module name dir)
   else()  # a module whose sources have not been written yet
     add_library(${name} INTERFACE)
     target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+# Precompiled headers: the big header-only libraries (GoogleTest, nlohmann
+# json, CLI11, OpenCV's core, Eigen, Dear ImGui) were parsed again by every
+# file and took about half of a clean build. A group of targets with the same
+# flags shares one (REUSE_FROM). Each file still includes what it uses.
+set(NADIR_STD_PCH <string> <vector> <memory> <functional> <optional> <map>)
+function(nadir_precompile target)
+  if(NOT NADIR_FUZZ)  # the fuzzers' instrumented build stays plain
+    target_precompile_headers(${target} PRIVATE ${NADIR_STD_PCH} ${ARGN})
+  endif()
+endfunction()
+function(nadir_precompile_like target from)
+  if(NOT NADIR_FUZZ)
+    target_precompile_headers(${target} REUSE_FROM ${from})
   endif()
 endfunction()
 

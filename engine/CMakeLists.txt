@@ -17,3 +17,4 @@ nadir_module(nadir_tracking engine/tracking nadir_camera apriltag::apriltag open
 nadir_module(nadir_stereo  engine/stereo  nadir_cloud opencv_core opencv_imgproc opencv_calib3d)
 nadir_module(nadir_sim     engine/sim     nadir_cloud nadir_stereo nlohmann_json::nlohmann_json apriltag::apriltag opencv_core opencv_imgproc Eigen3::Eigen)
 nadir_module(nadir_experiments engine/experiments nadir_sim nadir_analysis nadir_tracking)
+nadir_precompile(nadir_sim <nlohmann/json.hpp> <opencv2/core.hpp> <Eigen/Core>)

@@ -8,3 +8,7 @@ nadir_module(nadir_mission_camera mission/camera nadir_mission nadir_tracking na
 nadir_module(nadir_mission_mavlink mission/mavlink nadir_mission Threads::Threads)
 # The simulated devices, in process or behind the MAVLink link (sim-vehicle).
 nadir_module(nadir_mission_sim mission/sim nadir_mission_camera nadir_mission_mavlink nadir_sim nadir_tracking)
+nadir_precompile(nadir_mission <nlohmann/json.hpp> <opencv2/core.hpp>)
+nadir_precompile_like(nadir_mission_camera nadir_mission)
+nadir_precompile_like(nadir_mission_mavlink nadir_mission)
+nadir_precompile_like(nadir_mission_sim nadir_mission)

@@ -91,27 +91,21 @@ fail() {
   exit 1
 }
 
-# Our own X server on the first free display of :91..:99.
+# Our own X server: Xvfb picks a free display itself (-displayfd writes its
+# number once the server accepts connections), so tests running side by side
+# never probe or share one another's display.
 start_xvfb() {
-  local n
-  for n in $(seq 91 99); do
-    [[ -e /tmp/.X$n-lock || -e /tmp/.X11-unix/X$n ]] && continue
-    Xvfb ":$n" -screen 0 "${WIDTH}x${HEIGHT}x24" -nolisten tcp >"$ART/xvfb.log" 2>&1 &
-    XVFB_PID=$!
-    for _ in $(seq 50); do
-      if DISPLAY=:$n xdotool getdisplaygeometry >/dev/null 2>&1; then
-        DISP=:$n
-        log "Xvfb on $DISP"
-        return 0
-      fi
-      kill -0 "$XVFB_PID" 2>/dev/null || break  # lost a race for :$n: the next one
-      sleep 0.2
-    done
-    kill "$XVFB_PID" 2>/dev/null
-    wait "$XVFB_PID" 2>/dev/null
-    XVFB_PID=""
+  local numfile=$TMP/xvfb.display t0=$EPOCHREALTIME
+  : >"$numfile"
+  Xvfb -displayfd 3 -screen 0 "${WIDTH}x${HEIGHT}x24" -nolisten tcp 3>"$numfile" >"$ART/xvfb.log" 2>&1 &
+  XVFB_PID=$!
+  until [[ $(cat "$numfile") == *[0-9] ]]; do
+    kill -0 "$XVFB_PID" 2>/dev/null || fail "Xvfb exited at start (see $ART/xvfb.log)"
+    older_than "$t0" 20 && fail "Xvfb gave no display within 20 s (see $ART/xvfb.log)"
+    sleep 0.1
   done
-  fail "could not start Xvfb on any of :91..:99 (see $ART/xvfb.log)"
+  DISP=":$(tr -dc 0-9 <"$numfile")"
+  log "Xvfb on $DISP"
 }
 
 # start_nadir ARGS...: runs nadir on our display and finds its window.
