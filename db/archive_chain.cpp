@@ -241,39 +241,8 @@ CREATE TABLE archive_chain (
 );
 )sql";
 
-struct MissionRow {
-  std::int64_t id = 0, seed = 0;
-  std::string name, operator_name, scene, config, started, ended, outcome;
-  bool ended_set = false;
-};
-
-Expected<std::vector<MissionRow>> read_missions(SqliteConnection& db) {
-  auto s = db.prepare(
-      "SELECT id, name, operator, scene, seed, config_json, started_utc, ended_utc, outcome "
-      "FROM missions ORDER BY id");
-  if (!s) return s.error();
-  std::vector<MissionRow> rows;
-  for (;;) {
-    auto row = s->step();
-    if (!row) return row.error();
-    if (!*row) return rows;
-    MissionRow m;
-    m.id = s->column_int64(0);
-    m.name = s->column_text(1);
-    m.operator_name = s->column_text(2);
-    m.scene = s->column_text(3);
-    m.seed = s->column_int64(4);
-    m.config = s->column_text(5);
-    m.started = s->column_text(6);
-    m.ended_set = !s->column_is_null(7) && !s->column_is_null(8);
-    m.ended = s->column_text(7);
-    m.outcome = s->column_text(8);
-    rows.push_back(std::move(m));
-  }
-}
-
 // Chains one mission's rows (already in the file) and seals it.
-Status chain_mission(SqliteConnection& db, const ChainTagger& tagger, const MissionRow& m,
+Status chain_mission(SqliteConnection& db, const ChainTagger& tagger, const ChainedMission& m,
                      const std::string& genesis) {
   std::vector<std::tuple<std::string, std::int64_t, std::string, std::string>> updates;
   std::string prev = genesis;
@@ -311,16 +280,49 @@ Status chain_mission(SqliteConnection& db, const ChainTagger& tagger, const Miss
 
 }  // namespace
 
+bool mission_row_ended(const SqliteStatement& row, int ended_column, int outcome_column) {
+  return !row.column_is_null(ended_column) || !row.column_is_null(outcome_column);
+}
+
+Expected<std::vector<ChainedMission>> read_chained_missions(SqliteConnection& db) {
+  auto s = db.prepare(
+      "SELECT id, name, operator, scene, seed, config_json, started_utc, ended_utc, outcome, "
+      "genesis_hash, chain_tip, chain_length, last_hash FROM missions ORDER BY id");
+  if (!s) return s.error();
+  std::vector<ChainedMission> rows;
+  for (;;) {
+    auto row = s->step();
+    if (!row) return row.error();
+    if (!*row) return rows;
+    ChainedMission m;
+    m.id = s->column_int64(0);
+    m.name = s->column_text(1);
+    m.operator_name = s->column_text(2);
+    m.scene = s->column_text(3);
+    m.seed = s->column_int64(4);
+    m.config = s->column_text(5);
+    m.started = s->column_text(6);
+    m.ended_set = mission_row_ended(*s, 7, 8);
+    m.ended = s->column_text(7);
+    m.outcome = s->column_text(8);
+    m.genesis = s->column_text(9);
+    m.chain_tip = s->column_text(10);
+    m.chain_length = s->column_int64(11);
+    m.last_hash = s->column_text(12);
+    rows.push_back(std::move(m));
+  }
+}
+
 Status add_archive_chain(SqliteConnection& db, const ChainTagger& tagger) {
   if (auto st = db.exec(kChainDdl); !st) return st;
   return rechain_archive(db, tagger);
 }
 
 Status rechain_archive(SqliteConnection& db, const ChainTagger& tagger) {
-  auto missions = read_missions(db);
+  auto missions = read_chained_missions(db);
   if (!missions) return missions.error();
   std::string genesis(kChainGenesisHash);
-  for (const MissionRow& m : *missions) {
+  for (const ChainedMission& m : *missions) {
     genesis = mission_genesis(tagger, genesis, m.id, m.name, m.operator_name, m.scene, m.seed,
                               m.config, m.started);
     if (auto st = chain_mission(db, tagger, m, genesis); !st) return st;

@@ -96,6 +96,20 @@ Expected<ChainTip> walk_mission_chain(SqliteConnection& db, const ChainTagger& t
                                       std::int64_t mission_id, const std::string& genesis,
                                       const std::function<bool(const ChainRow&)>& each);
 
+// A mission's row as the chain sees it: what its genesis covers, its end
+// (which its seal covers) and the chain columns stored with it.
+struct ChainedMission {
+  std::int64_t id = 0, seed = 0, chain_length = 0;
+  std::string name, operator_name, scene, config, started, ended, outcome;
+  std::string genesis, chain_tip, last_hash;
+  // Either of ended_utc and outcome set: the writer's rule, which the
+  // migration and the verifier must share or a half-ended row reads as tampered.
+  bool ended_set = false;
+};
+Expected<std::vector<ChainedMission>> read_chained_missions(SqliteConnection& db);
+// The end of a mission row as its seal covers it (ended_utc, outcome columns).
+bool mission_row_ended(const SqliteStatement& row, int ended_column, int outcome_column);
+
 // Schema 3's chain columns and table, and the chain computed for every row
 // already in the file (the migration from schema 2).
 Status add_archive_chain(SqliteConnection& db, const ChainTagger& tagger);

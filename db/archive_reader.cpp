@@ -9,6 +9,7 @@
 
 #include "db/archive_schema.h"
 #include "db/archive_verifier.h"
+#include "db/events_chain_v2.h"
 #include "db/sqlite_connection.h"
 
 namespace nadir {
@@ -28,10 +29,6 @@ double legacy_reference_camera_right_m(const MissionInfo& info) {
       config["scene"]["stereo"].contains("baseline_m"))
     baseline = &config["scene"]["stereo"]["baseline_m"];
   return baseline && baseline->is_number() ? -0.5 * baseline->get<double>() : 0.0;
-}
-
-std::string short_hash(const std::string& hash) {
-  return hash.size() > 12 ? hash.substr(0, 12) + "..." : hash;
 }
 
 }  // namespace
@@ -59,7 +56,6 @@ struct ArchiveReader::Impl {
   Status load_track_samples(std::int64_t mission_id, ArchivedMission& m);
   Status load_telemetry(std::int64_t mission_id, ArchivedMission& m);
   Status load_frames(std::int64_t mission_id, bool with_blobs, ArchivedMission& m);
-  Status verify_mission(std::int64_t mission_id, const std::string& head, ChainReport& report);
 };
 
 ArchiveReader::ArchiveReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -304,52 +300,6 @@ Status ArchiveReader::Impl::load_frames(std::int64_t mission_id, bool with_blobs
       });
 }
 
-Status ArchiveReader::Impl::verify_mission(std::int64_t mission_id, const std::string& head,
-                                           ChainReport& report) {
-  std::string expected_prev(kChainGenesisHash);
-  std::uint64_t prev_seq = 0;
-  auto st = for_each_row(
-      "SELECT id, seq, t_s, wall_time_utc, kind, state, text, data_json, prev_hash, hash "
-      "FROM events WHERE mission_id = ?1 ORDER BY seq",
-      [mission_id](SqliteStatement& s) { s.bind(1, mission_id); },
-      [&](const SqliteStatement& s) {
-        if (report.first_break) return;
-        ++report.events_checked;
-        const std::int64_t id = s.column_int64(0);
-        const auto seq = static_cast<std::uint64_t>(s.column_int64(1));
-        const std::string wall = s.column_text(3), kind = s.column_text(4),
-                          state = s.column_text(5), text = s.column_text(6),
-                          data = s.column_text(7), prev = s.column_text(8),
-                          stored = s.column_text(9);
-        const auto fail = [&](std::string problem) {
-          report.first_break = ChainBreak{mission_id, "events", id, seq, std::move(problem)};
-        };
-        if (prev != expected_prev) {
-          fail("prev_hash " + short_hash(prev) + " is not the hash of the previous event " +
-               (prev_seq ? "(seq " + std::to_string(prev_seq) + ") " : "(none: first event) ") +
-               short_hash(expected_prev) + ": an event was removed, inserted or re-hashed");
-          return;
-        }
-        const std::string actual =
-            event_hash({prev, mission_id, seq, s.column_double(2), wall, kind, state, text, data});
-        if (actual != stored) {
-          fail("stored hash " + short_hash(stored) + " but the row's contents hash to " +
-               short_hash(actual) + ": the row was altered");
-          return;
-        }
-        expected_prev = stored;
-        prev_seq = seq;
-      });
-  if (!st) return st;
-  if (!report.first_break && head != expected_prev) {
-    report.first_break = ChainBreak{
-        mission_id, "missions", 0, prev_seq,
-        "the mission's chain head " + short_hash(head) + " is not the hash of its last event " +
-            short_hash(expected_prev) + ": events at the end were removed or the head altered"};
-  }
-  return Ok{};
-}
-
 Expected<ChainReport> ArchiveReader::verify_chain(std::optional<std::int64_t> mission_id,
                                                   const std::string& key) {
   Impl& r = *impl_;
@@ -369,28 +319,7 @@ Expected<ChainReport> ArchiveReader::verify_chain(std::optional<std::int64_t> mi
   if (!key.empty())
     return Error{path() + ": a schema " + std::to_string(r.schema_version) +
                  " archive has no key; verify it without --key-file"};
-  std::vector<std::pair<std::int64_t, std::string>> missions;
-  auto st = r.for_each_row(
-      mission_id ? "SELECT id, last_hash FROM missions WHERE id = ?1"
-                 : "SELECT id, last_hash FROM missions ORDER BY id",
-      [&](SqliteStatement& s) {
-        if (mission_id) s.bind(1, *mission_id);
-      },
-      [&](const SqliteStatement& s) {
-        missions.emplace_back(s.column_int64(0), s.column_text(1));
-      });
-  if (!st) return st.error();
-  if (mission_id && missions.empty())
-    return Error{"mission " + std::to_string(*mission_id) + " not found in " + path()};
-
-  ChainReport report;
-  for (const auto& [id, head] : missions) {
-    ++report.missions_checked;
-    if (auto vs = r.verify_mission(id, head, report); !vs) return vs.error();
-    if (report.first_break) break;
-  }
-  report.rows_checked = report.events_checked;  // schema 2 chains its events only
-  return report;
+  return verify_events_chain_v2(r.db, mission_id);
 }
 
 }  // namespace nadir

@@ -6,6 +6,7 @@
 
 #include "db/archive_chain.h"
 #include "db/event_chain.h"
+#include "db/events_chain_v2.h"
 
 namespace nadir {
 
@@ -236,7 +237,16 @@ Status check_identity(const SqliteConnection& db, const Identity& id) {
   return Ok{};
 }
 
+// v2 -> v3 chains every table as it stands, so schema 2's events chain is
+// checked first: an edit made under schema 2 must not be sealed in.
 Status migrate_v2_to_v3(SqliteConnection& db, const ChainTagger& tagger) {
+  auto old_chain = verify_events_chain_v2(db, std::nullopt);
+  if (!old_chain) return old_chain.error();
+  if (const auto& b = old_chain->first_break)
+    return Error{db.path() + ": its schema 2 chain is broken" + chain_break_location(*b) + ": " +
+                 b->problem +
+                 "; it is not migrated (that would seal the edit in); nadir-cli "
+                 "verify reads it as it is"};
   if (auto st = db.exec(kMigrateV2ToV3); !st) return st;
   if (auto st = add_archive_chain(db, tagger); !st) return st;
   return db.exec("PRAGMA user_version = 3");

@@ -10,42 +10,6 @@ namespace nadir {
 
 namespace {
 
-struct MissionRow {
-  std::int64_t id = 0, seed = 0, chain_length = 0;
-  std::string name, operator_name, scene, config, started, ended, outcome;
-  std::string genesis, chain_tip, last_hash;
-  bool ended_set = false;
-};
-
-Expected<std::vector<MissionRow>> read_missions(SqliteConnection& db) {
-  auto s = db.prepare(
-      "SELECT id, name, operator, scene, seed, config_json, started_utc, ended_utc, outcome, "
-      "genesis_hash, chain_tip, chain_length, last_hash FROM missions ORDER BY id");
-  if (!s) return s.error();
-  std::vector<MissionRow> rows;
-  for (;;) {
-    auto row = s->step();
-    if (!row) return row.error();
-    if (!*row) return rows;
-    MissionRow m;
-    m.id = s->column_int64(0);
-    m.name = s->column_text(1);
-    m.operator_name = s->column_text(2);
-    m.scene = s->column_text(3);
-    m.seed = s->column_int64(4);
-    m.config = s->column_text(5);
-    m.started = s->column_text(6);
-    m.ended_set = !s->column_is_null(7) || !s->column_is_null(8);
-    m.ended = s->column_text(7);
-    m.outcome = s->column_text(8);
-    m.genesis = s->column_text(9);
-    m.chain_tip = s->column_text(10);
-    m.chain_length = s->column_int64(11);
-    m.last_hash = s->column_text(12);
-    rows.push_back(std::move(m));
-  }
-}
-
 std::string short_tag(const std::string& tag) {
   return tag.size() > 12 ? tag.substr(0, 12) + "..." : tag;
 }
@@ -77,12 +41,12 @@ Status check_key(SqliteConnection& db, const ChainTagger& tagger, bool& seal_pre
 // The missions' own chain: each row against its genesis, then the seal.
 // Returns the computed genesis of each mission (by position).
 std::vector<std::string> verify_missions(SqliteConnection& db, const ChainTagger& tagger,
-                                         const std::vector<MissionRow>& missions,
+                                         const std::vector<ChainedMission>& missions,
                                          ChainReport& report) {
   std::vector<std::string> genesis;
   std::string prev(kChainGenesisHash);
   std::int64_t prev_id = 0;
-  for (const MissionRow& m : missions) {
+  for (const ChainedMission& m : missions) {
     const std::string g = mission_genesis(tagger, prev, m.id, m.name, m.operator_name, m.scene,
                                           m.seed, m.config, m.started);
     if (g != m.genesis && !report.first_break) {
@@ -119,7 +83,7 @@ std::vector<std::string> verify_missions(SqliteConnection& db, const ChainTagger
 }
 
 // One mission's rows, then its end and seal.
-Status verify_rows(SqliteConnection& db, const ChainTagger& tagger, const MissionRow& m,
+Status verify_rows(SqliteConnection& db, const ChainTagger& tagger, const ChainedMission& m,
                    const std::string& genesis, ChainReport& report) {
   std::int64_t prev_seq = 0;
   auto tip = walk_mission_chain(db, tagger, m.id, genesis, [&](const ChainRow& r) {
@@ -177,10 +141,10 @@ Expected<ChainReport> verify_archive_chain(SqliteConnection& db, const ChainTagg
   ChainReport report;
   bool seal_present = false;
   if (auto st = check_key(db, tagger, seal_present); !st) return st.error();
-  auto missions = read_missions(db);
+  auto missions = read_chained_missions(db);
   if (!missions) return missions.error();
-  const MissionRow* only = nullptr;
-  for (const MissionRow& m : *missions)
+  const ChainedMission* only = nullptr;
+  for (const ChainedMission& m : *missions)
     if (mission_id && m.id == *mission_id) only = &m;
   if (mission_id && !only)
     return Error{"mission " + std::to_string(*mission_id) + " not found in " + db.path()};
@@ -192,7 +156,7 @@ Expected<ChainReport> verify_archive_chain(SqliteConnection& db, const ChainTagg
   }
   const std::vector<std::string> genesis = verify_missions(db, tagger, *missions, report);
   for (std::size_t i = 0; i < missions->size() && !report.first_break; ++i) {
-    const MissionRow& m = (*missions)[i];
+    const ChainedMission& m = (*missions)[i];
     if (only && &m != only) continue;
     ++report.missions_checked;
     if (auto st = verify_rows(db, tagger, m, genesis[i], report); !st) return st.error();

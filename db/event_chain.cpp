@@ -4,6 +4,7 @@
 #include <openssl/evp.h>
 
 #include <cstring>
+#include <string>
 
 namespace nadir {
 
@@ -55,6 +56,19 @@ std::string event_hash(const EventHashInput& event) {
     out.push_back(hex[digest[i] & 0xf]);
   }
   return out;
+}
+
+std::string chain_break_location(const ChainBreak& b) {
+  std::string text;
+  if (b.mission_id > 0) text += " in mission " + std::to_string(b.mission_id);
+  if (b.event_id > 0)
+    text += " at " + b.table + " row id " + std::to_string(b.event_id) + " (seq " +
+            std::to_string(b.seq) + ")";
+  else if (b.table == "missions")
+    text += " (its missions row)";
+  else if (!b.table.empty() && b.mission_id == 0)
+    text += " (" + b.table + ")";
+  return text;
 }
 
 }  // namespace nadir

@@ -53,6 +53,10 @@ struct ChainBreak {
   std::string problem;  // what differs, in plain words
 };
 
+// Where the break is, for a message: " in mission 2 at events row id 7
+// (seq 7)", " in mission 2 (its missions row)", " (archive_chain)".
+std::string chain_break_location(const ChainBreak& b);
+
 struct ChainReport {
   int missions_checked = 0;
   std::int64_t events_checked = 0;

@@ -103,7 +103,7 @@ class SqliteMissionStore final : public MissionStore {
   std::size_t queued_records() const;
   // How long writes have been failing without a success in between, in
   // seconds of wall time (0: the last write succeeded).
-  double write_failing_s() const;
+  double write_failing_s() const override;
   const std::string& path() const;
 
  private:

@@ -72,7 +72,7 @@ Expected<ChainTip> SqliteMissionStore::Impl::chain_tip(std::int64_t mission_id, 
   if (*row) {
     tip.tag = mission_chain.column_text(0);
     tip.length = mission_chain.column_int64(1);
-    tip.ended = !mission_chain.column_is_null(2) || !mission_chain.column_is_null(3);
+    tip.ended = mission_row_ended(mission_chain, 2, 3);
     tip.ended_utc = mission_chain.column_text(2);
     tip.outcome = mission_chain.column_text(3);
   }

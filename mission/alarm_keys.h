@@ -12,6 +12,7 @@ inline constexpr const char* kYawTimeout = "yaw-timeout";
 inline constexpr const char* kNoSite = "no-site";
 inline constexpr const char* kLowerTimeout = "lower-timeout";
 inline constexpr const char* kCameraLost = "camera-lost";
+inline constexpr const char* kArchiveFailing = "archive-failing";
 inline constexpr const char* kTrackLost = "track-lost";           // ROBOT LOST
 inline constexpr const char* kHiddenCable = "hidden-cable";       // :view:cable
 inline constexpr const char* kSiteNearCable = "site-near-cable";  // :row:col

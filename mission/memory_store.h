@@ -57,7 +57,20 @@ class MemoryMissionStore : public MissionStore {
     return sequence_;
   }
   Status flush() override { return Ok{}; }
-  std::string last_error() const override { return {}; }
+  std::string last_error() const override {
+    std::lock_guard lock(mutex_);
+    return failure_;
+  }
+  double write_failing_s() const override {
+    std::lock_guard lock(mutex_);
+    return failing_s_;
+  }
+  // Tests: writes "fail" with `error` for `failing_s` (empty: they succeed).
+  void set_failure(std::string error, double failing_s) {
+    std::lock_guard lock(mutex_);
+    failure_ = std::move(error);
+    failing_s_ = failure_.empty() ? 0.0 : failing_s;
+  }
 
   const Mission& mission(std::int64_t id) const { return missions_.at(std::size_t(id - 1)); }
 
@@ -72,6 +85,8 @@ class MemoryMissionStore : public MissionStore {
   mutable std::mutex mutex_;
   std::vector<Mission> missions_;
   std::uint64_t sequence_ = 0;
+  std::string failure_;
+  double failing_s_ = 0;
 };
 
 }  // namespace nadir

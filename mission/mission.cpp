@@ -274,9 +274,12 @@ bool Mission::override_site(const std::string& reason) {
 }
 
 bool Mission::abort(const std::string& reason) {
+  return stop(model_.operator_name + " aborted the mission: " + reason, reason);
+}
+
+bool Mission::stop(const std::string& text, const std::string& reason) {
   if (is_terminal(model_.state) || model_.outcome == "interrupted") return false;
-  record(model_.operator_name + " aborted the mission: " + reason,
-         ev::OperatorDecision{ev::Decision::Abort, reason});
+  record(text, ev::OperatorDecision{ev::Decision::Abort, reason});
   return fire(Trigger::Abort, "Mission aborted");
 }
 
@@ -292,6 +295,7 @@ void Mission::update() {
   record_telemetry_if_due();
   record_link_events();
   unshelve_expired();
+  watch_archive();
   if (model_.outcome == "interrupted") return;  // quit: nothing acts any more
   collect_capture();
   if (hold_for_link(dt)) return;

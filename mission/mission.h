@@ -101,6 +101,10 @@ class Mission final : public MissionControl {
   // Clears the newest active alarm of the key, if any.
   void clear_alarm(const std::string& key, const std::string& why);
   void unshelve_expired();
+  void watch_archive();
+  // Aborts with `text` in the log (abort() is the operator's; the mission
+  // stops itself when its archive fails).
+  bool stop(const std::string& text, const std::string& reason);
   void finish_mission(std::vector<std::string> facts);
   double now_s() const;
 

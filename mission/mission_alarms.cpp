@@ -2,9 +2,18 @@
 // acknowledged, shelved and unshelved by the operator. Each an event.
 #include <cstdio>
 
+#include "mission/alarm_keys.h"
 #include "mission/mission.h"
 
 namespace nadir {
+namespace {
+
+// Writes failing this long (a full disk, an I/O error, a lock held by
+// another program) stop the mission: records that cannot be kept must not
+// pile up behind a mission that carries on as if they were.
+constexpr double kArchiveStopAfterS = 3.0;
+
+}  // namespace
 
 int Mission::raise_alarm(const std::string& key, AlarmSeverity severity, const std::string& text,
                          bool blocks) {
@@ -62,6 +71,30 @@ void Mission::unshelve_expired() {
     if (a.shelved && a.shelved_until_t_s <= now_s()) expired.push_back(a.id);
   for (int id : expired)
     record("Shelving expired: " + model_.alarms.find(id)->text, ev::AlarmUnshelved{id});
+}
+
+// Raised the moment the archive's writes fail, cleared when they succeed
+// again; past kArchiveStopAfterS the mission is aborted (the store keeps
+// retrying what it holds).
+void Mission::watch_archive() {
+  const std::string error = store_.last_error();
+  bool active = false;
+  for (const Alarm& a : model_.alarms.all())
+    active |= a.key == alarm_key::kArchiveFailing && !a.cleared;
+  if (error.empty()) {
+    if (active) clear_alarm(alarm_key::kArchiveFailing, "Archive writes succeed again");
+    return;
+  }
+  if (!active) {
+    char text[64];
+    std::snprintf(text, sizeof text, " (the mission stops after %.0f s of failures)",
+                  kArchiveStopAfterS);
+    raise_alarm(alarm_key::kArchiveFailing, AlarmSeverity::Warning,
+                "Archive writes failing: " + error + text);
+  }
+  if (store_.write_failing_s() >= kArchiveStopAfterS)
+    stop("Mission stopped: the archive cannot be written: " + error,
+         "the archive cannot be written: " + error);
 }
 
 }  // namespace nadir

@@ -39,6 +39,9 @@ class MissionStore {
   // The last write error, if any (a full disk, a locked file); empty if none.
   // The store keeps retrying: nothing queued is dropped.
   virtual std::string last_error() const = 0;
+  // How long writes have been failing without a success in between (s, by
+  // the wall clock); 0 while they succeed. The mission stops past a limit.
+  virtual double write_failing_s() const = 0;
 };
 
 }  // namespace nadir

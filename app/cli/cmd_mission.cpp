@@ -51,10 +51,6 @@ struct MissionOptions {
 };
 
 constexpr double kTickS = 0.1;
-// Writes failing this long (wall time; the store keeps retrying, nothing is
-// dropped) stop the mission: past it the archive no longer keeps up with
-// what the operator sees, and a full disk rarely frees itself.
-constexpr double kStopAfterFailingS = 3.0;
 
 // The recorder for a mission: the archive's lock taken (a second recorder is
 // refused at once), with its key if one is given.
@@ -141,7 +137,6 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
 
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive);
-bool archive_failing(const SqliteMissionStore& store, bool& warned);
 int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
                    const std::string& archive);
 int run_linked_mission(const MissionOptions& o);
@@ -186,7 +181,6 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
   AutoOperator auto_operator(mission,
                              [devices](double f, double t) { devices->drive_robot(f, t); });
   std::size_t printed = 0;
-  bool warned = false;
   MissionState shown = MissionState::Aborted;
   while (!is_terminal(mission.model().state)) {
     for (; printed < mission.model().log.size(); ++printed)
@@ -208,26 +202,10 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
       if (operator_turn && !ask_operator(mission, sim)) mission.abort("operator input closed");
     }
     clock.advance(o.tick_dt ? o.tick_dt(kTickS) : kTickS);
-    mission.update();
-    if (archive_failing(store, warned)) {
-      mission.abort("the archive cannot be written: " + store.last_error());
-      break;
-    }
+    mission.update();  // stops the mission itself when the archive cannot be written
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
   return finish_mission(mission, store, o, archive);
-}
-
-// Warns once when the archive's writes start failing; true once they have
-// failed for long enough that the mission must stop.
-bool archive_failing(const SqliteMissionStore& store, bool& warned) {
-  const std::string error = store.last_error();
-  if (error.empty()) return false;
-  if (!warned) {
-    std::fprintf(stderr, "nadir-cli: warning: archive writes failing: %s\n", error.c_str());
-    warned = true;
-  }
-  return store.write_failing_s() >= kStopAfterFailingS;
 }
 
 // The summary, and the exit code: 1 unless the mission completed and every

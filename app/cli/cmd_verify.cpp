@@ -22,19 +22,6 @@ struct VerifyOptions {
   std::string key_file;
 };
 
-std::string where(const ChainBreak& b) {
-  std::string text;
-  if (b.mission_id > 0) text += " in mission " + std::to_string(b.mission_id);
-  if (b.event_id > 0)
-    text += " at " + b.table + " row id " + std::to_string(b.event_id) + " (seq " +
-            std::to_string(b.seq) + ")";
-  else if (b.table == "missions")
-    text += " (its missions row)";
-  else if (!b.table.empty() && b.mission_id == 0)
-    text += " (" + b.table + ")";
-  return text;
-}
-
 int run_verify(const VerifyOptions& o) {
   if (Status s = check_archive_to_read(o.db); !s) return fail_bad_input(s.error().message);
   std::string key;
@@ -48,7 +35,7 @@ int run_verify(const VerifyOptions& o) {
   auto report = reader->verify_chain(o.mission > 0 ? std::optional(o.mission) : std::nullopt, key);
   if (!report) return fail_bad_input(report.error().message);
   if (const auto& b = report->first_break)
-    return fail_bad_input(o.db + ": chain broken" + where(*b) + ": " + b->problem);
+    return fail_bad_input(o.db + ": chain broken" + chain_break_location(*b) + ": " + b->problem);
   std::printf("chain ok: %lld rows (%lld events) in %d missions%s\n",
               (long long)report->rows_checked, (long long)report->events_checked,
               report->missions_checked, key.empty() ? "" : ", keyed");

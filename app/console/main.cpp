@@ -231,8 +231,10 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   }
   std::unique_ptr<StereoSource> stereo;
   if (!options.stereo_calib.empty()) {
-    auto opened = open_stereo_cameras(options.stereo_calib, options.left_camera,
-                                      options.right_camera, CameraStereoOptions{});
+    auto opened = open_stereo_cameras(
+        options.stereo_calib, options.left_camera, options.right_camera,
+        camera_stereo_options(
+            *parse_stereo_settings(options.stereo_settings)));  // checked by the parser
     if (!opened) {
       std::fprintf(stderr, "nadir: %s\n", opened.error().message.c_str());
       return 2;
@@ -263,8 +265,15 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
 
   console.reset();  // GL objects go before the context
   mission.reset();  // waits for background work
-  if (Status s = (*store)->flush(); !s)
-    std::fprintf(stderr, "nadir: %s\n", s.error().message.c_str());
+  const bool failing = !(*store)->last_error().empty();
+  if (Status s = (*store)->flush_for(failing ? 2.0 : 30.0); !s) {
+    std::fprintf(stderr,
+                 "nadir: the archive %s could not be written (%s); it holds the mission up to "
+                 "record %llu\n",
+                 archive.c_str(), s.error().message.c_str(),
+                 static_cast<unsigned long long>((*store)->durable_sequence()));
+    return 1;
+  }
   return 0;
 }
 

@@ -83,8 +83,7 @@ TEST_F(ArchiveCli, AFullDiskStopsTheMissionWithExit1AndOneLastLine) {
   const CliRun full = run_env("NADIR_TEST_ARCHIVE_MAX_PAGES=40",
                               "mission --sim --auto --seed 1 --db " + db("capped.db"));
   EXPECT_EQ(full.status, 1) << full.err;
-  EXPECT_NE(full.err.find("nadir-cli: warning: archive writes failing"), std::string::npos)
-      << full.err;
+  EXPECT_NE(full.err.find("Archive writes failing: "), std::string::npos) << full.err;
   EXPECT_EQ(last_line(full.err).rfind("nadir-cli: mission 1 stopped: the archive could not be "
                                       "written",
                                       0),

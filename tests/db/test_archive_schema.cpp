@@ -162,6 +162,35 @@ TEST(ArchiveSchema, MigratesARealVersion1File) {
   EXPECT_EQ(crashed->events.back().event.text, "resumed");
 }
 
+// A row an older build left half-ended (ended_utc without an outcome): the
+// migration seals it by the same rule the verifier checks it by.
+TEST(ArchiveSchema, MigratedHalfEndedMissionVerifies) {
+  TempDir dir;
+  const std::string path = dir.file("v1-half.db");
+  {
+    RawDb raw(path);
+    ASSERT_EQ(raw.exec(kV1Schema), "");
+    ASSERT_EQ(raw.exec("INSERT INTO missions VALUES (3, 'half', 'Bo', 'flat', 9, '{}', "
+                       "'2025-01-03T00:00:00.000Z', '2025-01-03T00:01:00.000Z', NULL, 'Lower');"
+                       "INSERT INTO missions VALUES (4, 'other half', 'Bo', 'flat', 9, '{}', "
+                       "'2025-01-04T00:00:00.000Z', NULL, 'aborted', 'Lower');"),
+              "");
+  }
+  ASSERT_TRUE(SqliteMissionStore::open(path).ok());
+  auto reader = ArchiveReader::open(path);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  auto chain = reader->verify_chain();
+  ASSERT_TRUE(chain.ok()) << chain.error().message;
+  EXPECT_TRUE(chain->ok()) << chain->first_break->problem;
+  EXPECT_EQ(chain->missions_checked, 4);
+  // ...and an edit of that end still shows.
+  RawDb(path).exec("UPDATE missions SET ended_utc = NULL WHERE id = 3");
+  auto edited = ArchiveReader::open(path)->verify_chain();
+  ASSERT_TRUE(edited.ok()) << edited.error().message;
+  ASSERT_FALSE(edited->ok());
+  EXPECT_EQ(edited->first_break->mission_id, 3);
+}
+
 TEST(ArchiveSchema, RefusesMissingCorruptForeignAndNewerFiles) {
   TempDir dir;
   // Missing.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mission/alarm_keys.h"
 #include "mission/memory_store.h"
 #include "mission/mission.h"
 #include "mission/step_guidance.h"
@@ -263,6 +264,34 @@ TEST_F(MissionTest, LowerTimeoutRaisesACaution) {
   ASSERT_TRUE(run_until([&] { return !mission->model().alarms.unacknowledged().empty(); }, 200));
   EXPECT_EQ(mission->model().alarms.unacknowledged()[0]->key, "lower-timeout");
   EXPECT_EQ(state(), MissionState::Lower);
+}
+
+TEST_F(MissionTest, ArchiveWriteFailuresRaiseAWarningThenStopTheMission) {
+  stereo.has_cable = false;
+  reach_choose_site();
+  auto archive_alarm = [&]() -> const Alarm* {
+    for (const Alarm& a : mission->model().alarms.all())
+      if (a.key == alarm_key::kArchiveFailing && !a.cleared) return &a;
+    return nullptr;
+  };
+  // A short failure: one warning (not one per frame), cleared when writes succeed.
+  store.set_failure("disk I/O error", 1.0);
+  for (int i = 0; i < 10; ++i) mission->update();
+  ASSERT_NE(archive_alarm(), nullptr);
+  EXPECT_EQ(archive_alarm()->severity, AlarmSeverity::Warning);
+  EXPECT_EQ(archive_alarm()->count, 1);
+  EXPECT_EQ(state(), MissionState::ChooseSite);
+  store.set_failure("", 0);
+  mission->update();
+  EXPECT_EQ(archive_alarm(), nullptr);
+  // Failing past the limit: the mission stops itself, saying why.
+  store.set_failure("database or disk is full", 3.5);
+  mission->update();
+  EXPECT_EQ(state(), MissionState::Aborted);
+  bool said_why = false;
+  for (const MissionEvent& e : mission->model().log)
+    said_why |= e.text.find("Mission stopped: the archive cannot be written") == 0;
+  EXPECT_TRUE(said_why);
 }
 
 TEST_F(MissionTest, ResumeContinuesFromTheLastState) {

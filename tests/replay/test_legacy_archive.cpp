@@ -100,5 +100,31 @@ TEST(LegacyArchive, MigratedBySchemaThreeItReplaysTheSame) {
   EXPECT_TRUE(chain->ok()) << chain->first_break->problem;
 }
 
+// Migrating chains every table as it stands, so an edit made under schema 2
+// would be sealed in: the recorder checks the old chain first and refuses,
+// naming the row, and the file stays at schema 2 for `verify` to show.
+TEST(LegacyArchive, AnEditedSchemaTwoArchiveIsNotMigrated) {
+  test::TempDir dir;
+  const std::string path = copy_of_legacy_archive(dir);
+  {
+    test::RawDb raw(path);
+    ASSERT_EQ(raw.exec("UPDATE events SET text = 'edited' WHERE id = 5"), "");
+  }
+  auto store = SqliteMissionStore::open(path);
+  ASSERT_FALSE(store.ok());
+  EXPECT_NE(
+      store.error().message.find("its schema 2 chain is broken in mission 1 at events row id 5"),
+      std::string::npos)
+      << store.error().message;
+  EXPECT_NE(store.error().message.find("not migrated"), std::string::npos);
+  test::RawDb raw(path);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), 2);
+  EXPECT_EQ(raw.text("SELECT text FROM events WHERE id = 5"), "edited");
+  auto chain = ArchiveReader::open(path)->verify_chain();
+  ASSERT_TRUE(chain.ok()) << chain.error().message;
+  ASSERT_FALSE(chain->ok());
+  EXPECT_EQ(chain->first_break->event_id, 5);
+}
+
 }  // namespace
 }  // namespace nadir
