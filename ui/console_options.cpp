@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "engine/stereo/stereo_settings.h"
+
 namespace nadir::ui {
 
 std::optional<ConsoleOptions> parse_console_options(int argc, const char* const* argv,
@@ -35,6 +37,15 @@ std::optional<ConsoleOptions> parse_console_options(int argc, const char* const*
                                "Capture with a real stereo rig: its calibration (OpenCV YAML)");
   auto* left = app.add_option("--left", o.left_camera, "Left camera: /dev/videoN or a folder");
   auto* right = app.add_option("--right", o.right_camera, "Right camera: /dev/videoN or a folder");
+  app.add_option("--stereo-settings", o.stereo_settings,
+                 "With --stereo-calib: the matcher, a name (chosen, chessboard) and/or "
+                 "key=value;... (near=, far= the depth range, m)")
+      ->check([](const std::string& spec) -> std::string {
+        auto parsed = parse_stereo_settings(spec);
+        return parsed ? "" : parsed.error().message;
+      })
+      ->needs(calib)
+      ->capture_default_str();
   calib->needs(left)->needs(right);
   left->needs(calib)->needs(right);
   right->needs(calib)->needs(left);

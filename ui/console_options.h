@@ -25,6 +25,9 @@ struct ConsoleOptions {
   // A real stereo rig for the captures: its calibration and the left/right
   // cameras ("/dev/videoN") or folders of frames.
   std::string stereo_calib, left_camera, right_camera;
+  // Its matcher (engine/stereo/stereo_settings.h): "chosen", "chessboard" to
+  // check the rig on its calibration board, keys, near= / far= (m).
+  std::string stereo_settings = "chosen";
   std::string replay_db;             // supervisor mode: the archive to replay
   std::int64_t replay_mission = -1;  // open this mission at once (-1: the list first)
   double replay_at_s = 0;            // where its replay starts

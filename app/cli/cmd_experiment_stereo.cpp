@@ -258,7 +258,7 @@ const RegisterCommand kRegister{
       sub.add_option("--held-out", o->held_out_seeds, "held-out seeds (default 101-104)");
       sub.add_option(
           "--settings", o->settings,
-          "comma-separated settings: names (before, chosen) or "
+          "comma-separated settings: names (before, chosen, chessboard) and/or "
           "'mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10' (default before,chosen)");
       sub.add_option("--aloe", o->aloe_dir, "folder with aloeL.jpg, aloeR.jpg, aloeGT.png");
       sub.add_option("--step", o->step_px, "truth sampled every N pixels (default 2)")

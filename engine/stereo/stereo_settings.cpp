@@ -1,6 +1,7 @@
 // Parsing of matcher settings specs for the stereo experiments and benchmarks.
 #include "engine/stereo/stereo_settings.h"
 
+#include <optional>
 #include <sstream>
 
 namespace nadir {
@@ -92,32 +93,48 @@ Status apply(NamedStereoSettings& s, const std::string& key, const std::string& 
   return Ok{};
 }
 
+// A named base: the mission's defaults, the settings up to issue 16, or a
+// matcher for checking a rig on a chessboard (all eight paths, a large
+// window and strong smoothing fill the squares' flat insides, which the
+// mission's matcher leaves noisy; README, "A real stereo rig").
+std::optional<StereoParams> named_stereo_params(const std::string& name) {
+  StereoParams p;
+  if (name == "chosen") return p;
+  if (name == "before") {
+    p.sgbm_mode = SgbmMode::FivePaths;
+    p.recover_left_band = false;
+    p.block_size = 5;
+    p.uniqueness_ratio = 10;
+    return p;
+  }
+  if (name == "chessboard") {
+    p.sgbm_mode = SgbmMode::EightPaths;
+    p.block_size = 9;
+    p.p1_per_pixel = 24;
+    p.p2_per_pixel = 128;
+    return p;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Expected<NamedStereoSettings> parse_stereo_settings(const std::string& text) {
   NamedStereoSettings s;
   s.name = text;
-  if (text == "chosen") {
-    s.params = StereoParams{};
-  } else if (text == "before") {
-    s.params = StereoParams{};
-    s.params.sgbm_mode = SgbmMode::FivePaths;
-    s.params.recover_left_band = false;
-    s.params.block_size = 5;
-    s.params.p1_per_pixel = 8;
-    s.params.p2_per_pixel = 32;
-    s.params.uniqueness_ratio = 10;
-    s.params.speckle_window_size = 100;
-    s.params.speckle_range = 2;
-    s.params.lr_max_diff_px = 1;
-  } else {
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ';')) {
-      const std::size_t eq = item.find('=');
-      if (eq == std::string::npos) return Error{"'" + item + "': expected key=value"};
-      if (Status st = apply(s, item.substr(0, eq), item.substr(eq + 1)); !st) return st.error();
+  std::stringstream ss(text);
+  std::string item;
+  for (bool first = true; std::getline(ss, item, ';'); first = false) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      auto named = first ? named_stereo_params(item) : std::nullopt;
+      if (!named)
+        return Error{"'" + item +
+                     "': expected a name first (chosen, before, chessboard) or key=value"};
+      s.params = *named;
+      continue;
     }
+    if (Status st = apply(s, item.substr(0, eq), item.substr(eq + 1)); !st) return st.error();
   }
   if (Status st = validate_stereo_params(s.params); !st) return st.error();
   s.spec = spec_of(s.params);

@@ -1,8 +1,10 @@
-// Named matcher settings for the stereo experiments and benchmarks: "before"
-// (the settings up to issue 16), "chosen" (the defaults now), or a spec such
-// as "mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10" (keys not given
-// keep today's defaults); "near=1.0" / "far=3.0" replace the mission's depth
-// range (metres), to measure what a narrower range would save.
+// Named matcher settings for the stereo experiments, benchmarks and the
+// console's --stereo-settings: a name, "chosen" (the defaults now), "before"
+// (the settings up to issue 16) or "chessboard" (for checking a rig on its
+// calibration board), and/or keys such as
+// "mode=3way;band=1;p2=32;speckle=100;block=5;uniq=10" (the name, if any,
+// first; keys not given keep the name's values, else today's defaults);
+// "near=1.0" / "far=3.0" replace the depth range matched over (metres).
 #pragma once
 
 #include <string>

@@ -11,8 +11,8 @@ CameraStereoSource::CameraStereoSource(std::unique_ptr<V4l2StereoSource> frames,
     : frames_(std::move(frames)),
       calibration_(std::move(calibration)),
       pipeline_(std::make_unique<StereoPipeline>(
-          calibration_,
-          stereo_params_for_depth_range(calibration_, options.min_depth_m, options.max_depth_m))),
+          calibration_, stereo_params_for_depth_range(calibration_, options.min_depth_m,
+                                                      options.max_depth_m, options.matcher))),
       options_(options) {}
 
 CameraStereoSource::~CameraStereoSource() = default;
@@ -31,6 +31,14 @@ Expected<StereoCapture> CameraStereoSource::capture(const VehicleState& vehicle)
   c.reference_camera_right_m = -0.5 * calibration_.baseline_m();  // a rig centred on the vehicle
   c.stereo_ms = timings.total_ms;
   return c;
+}
+
+CameraStereoOptions camera_stereo_options(const NamedStereoSettings& settings) {
+  CameraStereoOptions o;
+  o.matcher = settings.params;
+  if (settings.near_m > 0) o.min_depth_m = settings.near_m;
+  if (settings.far_m > 0) o.max_depth_m = settings.far_m;
+  return o;
 }
 
 Expected<std::unique_ptr<StereoSource>> open_stereo_cameras(const std::string& calibration_path,

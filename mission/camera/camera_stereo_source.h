@@ -9,6 +9,7 @@
 #include "engine/camera/v4l2_stereo_source.h"
 #include "engine/stereo/stereo_calibration.h"
 #include "engine/stereo/stereo_pipeline.h"
+#include "engine/stereo/stereo_settings.h"
 #include "mission/devices.h"
 
 namespace nadir {
@@ -18,7 +19,13 @@ struct CameraStereoOptions {
   // just past the ground below the hover.
   double min_depth_m = 0.8, max_depth_m = 3.2;
   double frame_timeout_s = 2.0;
+  // The matcher's other settings (its disparity range follows the depths).
+  StereoParams matcher;
 };
+
+// Options for a named settings spec (engine/stereo/stereo_settings.h): its
+// matcher, and its near= / far= as the depth range when given.
+CameraStereoOptions camera_stereo_options(const NamedStereoSettings& settings);
 
 class CameraStereoSource : public StereoSource {
  public:

@@ -96,16 +96,6 @@ std::pair<double, double> board_depth_range_m(const StereoCalibration& calib,
   return {near, far};
 }
 
-// nadir-cli experiment-stereo's spelling: mode=8path;block=9;p1=24;p2=128.
-const StereoParams kChessboardMatcher = [] {
-  StereoParams p;
-  p.sgbm_mode = SgbmMode::EightPaths;
-  p.block_size = 9;
-  p.p1_per_pixel = 24;
-  p.p2_per_pixel = 128;
-  return p;
-}();
-
 class CalibratedCapture : public testing::CliTest {};
 
 TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
@@ -174,17 +164,23 @@ TEST_F(CalibratedCapture, ChessboardIsPlanarThroughTheRealRigPath) {
     sum_sq += p.inlier_rms_m * p.inlier_rms_m;
     under_2mm += p.inlier_rms_m < 0.002;
 
-    // The same pair, same calibration and range, with a matcher suited to a
-    // chessboard's flat squares (all eight paths, a large window, strong
-    // smoothing): what is left is the calibration's own error.
-    const StereoParams smooth = stereo_params_for_depth_range(
-        *calib, options.min_depth_m, options.max_depth_m, kChessboardMatcher);
-    auto smooth_cloud = StereoPipeline(*calib, smooth)
-                            .compute(testing::read_opencv_doc_image("left" + id + ".jpg"),
-                                     testing::read_opencv_doc_image("right" + id + ".jpg"));
-    ASSERT_TRUE(smooth_cloud.ok());
+    // The same pair through the same path, with the matcher suited to a
+    // chessboard's flat squares (the console's --stereo-settings chessboard:
+    // all eight paths, a large window, strong smoothing): what is left is
+    // the calibration's own error.
+    auto settings = parse_stereo_settings("chessboard");
+    ASSERT_TRUE(settings.ok());
+    CameraStereoOptions chessboard = camera_stereo_options(*settings);
+    chessboard.min_depth_m = options.min_depth_m;
+    chessboard.max_depth_m = options.max_depth_m;
+    auto smooth_source = open_stereo_cameras(rig.string(), (pair_dir / "left").string(),
+                                             (pair_dir / "right").string(), chessboard);
+    ASSERT_TRUE(smooth_source.ok()) << smooth_source.error().message;
+    auto smooth_capture = (*smooth_source)->capture(VehicleState{});
+    ASSERT_TRUE(smooth_capture.ok()) << smooth_capture.error().message;
+    const PointCloud& smooth_cloud = smooth_capture->cloud;
     const Planarity s =
-        board_planarity(*smooth_cloud, board_mask(corners->corners, {9, 6}, grey.size()));
+        board_planarity(smooth_cloud, board_mask(corners->corners, {9, 6}, grey.size()));
     std::printf("         chessboard matcher: plane RMS %.2f mm (%.1f %% within 1 cm)\n",
                 1e3 * s.rms_m, 100 * s.inlier_share);
     EXPECT_LT(s.rms_m, 0.002) << "pair " << id;  // must reach; the worst measured: 1.3 mm

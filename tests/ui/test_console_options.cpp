@@ -148,6 +148,28 @@ TEST(ConsoleOptions, DefaultArchivePath) {
 namespace nadir::ui {
 namespace {
 
+TEST(ConsoleOptions, StereoSettingsGoWithARigAndAreChecked) {
+  EXPECT_EQ(parse({}).options->stereo_settings, "chosen");
+  const std::vector<std::string> rig = {"--stereo-calib", "rig.yaml", "--left", "l",
+                                        "--right",        "r"};
+  std::vector<std::string> args = rig;
+  args.insert(args.end(), {"--stereo-settings", "chessboard;near=0.3;far=0.5"});
+  const Parsed p = parse(args);
+  ASSERT_TRUE(p.options) << p.output;
+  EXPECT_EQ(p.options->stereo_settings, "chessboard;near=0.3;far=0.5");
+
+  args = rig;
+  args.insert(args.end(), {"--stereo-settings", "mode=9path"});
+  const Parsed bad = parse(args);
+  EXPECT_FALSE(bad.options);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("mode must be 5path, 3way, 8path or 4path"), std::string::npos)
+      << bad.output;
+  const Parsed alone = parse({"--stereo-settings", "chessboard"});
+  EXPECT_FALSE(alone.options) << "without a rig it would do nothing";
+  EXPECT_EQ(alone.exit_code, 2);
+}
+
 TEST(DefaultSettingsPath, PrefersXdgThenHome) {
   EXPECT_EQ(default_settings_path("/x", "/h"), "/x/nadir/analysis.json");
   EXPECT_EQ(default_settings_path("", "/h"), "/h/.config/nadir/analysis.json");
