@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -27,6 +28,16 @@
 namespace nadir {
 
 using namespace store_detail;
+
+SqliteStoreOptions recorder_store_options() {
+  SqliteStoreOptions options;
+  // The recorder has flushed (or given up on a failing disk) before it
+  // closes the store: the destructor's own wait need not be long.
+  options.shutdown_timeout_s = 2;
+  if (const char* pages = std::getenv("NADIR_TEST_ARCHIVE_MAX_PAGES"))
+    options.max_page_count = std::atoll(pages);
+  return options;
+}
 
 Expected<std::unique_ptr<SqliteMissionStore>> SqliteMissionStore::open(
     const std::string& path, const SqliteStoreOptions& options) {

@@ -56,6 +56,11 @@ struct SqliteStoreOptions {
   std::int64_t max_page_count = 0;
 };
 
+// The recorders' options (nadir-cli mission, the console): the defaults, a
+// 2 s shutdown wait (each flushes itself first), and max_page_count from
+// NADIR_TEST_ARCHIVE_MAX_PAGES=N when it is set (the full-disk tests of both).
+SqliteStoreOptions recorder_store_options();
+
 class SqliteMissionStore final : public MissionStore {
  public:
   // Opens or creates the archive at `path` (":memory:" for tests), creating

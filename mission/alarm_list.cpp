@@ -60,6 +60,12 @@ const Alarm* AlarmList::open_with_key(const std::string& key) const {
   return nullptr;
 }
 
+const Alarm* AlarmList::active_with_key(const std::string& key) const {
+  for (auto a = alarms_.rbegin(); a != alarms_.rend(); ++a)
+    if (a->key == key && !a->cleared) return &*a;
+  return nullptr;
+}
+
 std::vector<const Alarm*> AlarmList::unacknowledged() const {
   std::vector<const Alarm*> open;
   for (const Alarm& a : alarms_)

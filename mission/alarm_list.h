@@ -59,6 +59,9 @@ class AlarmList {
   const Alarm* find(int id) const;
   // The unacknowledged alarm of this key (a new raise of the key repeats it).
   const Alarm* open_with_key(const std::string& key) const;
+  // The newest alarm of this key whose condition has not cleared,
+  // acknowledged or not.
+  const Alarm* active_with_key(const std::string& key) const;
   // The id the next new alarm gets.
   int next_id() const { return next_id_; }
   std::vector<const Alarm*> unacknowledged() const;

@@ -25,10 +25,8 @@ int Mission::raise_alarm(const std::string& key, AlarmSeverity severity, const s
 }
 
 void Mission::clear_alarm(const std::string& key, const std::string& why) {
-  const Alarm* active = nullptr;
-  for (const Alarm& a : model_.alarms.all())
-    if (a.key == key && !a.cleared) active = &a;
-  if (active) record(why, ev::AlarmCleared{active->id});
+  if (const Alarm* active = model_.alarms.active_with_key(key))
+    record(why, ev::AlarmCleared{active->id});
 }
 
 bool Mission::acknowledge(int alarm_id) {
@@ -78,9 +76,7 @@ void Mission::unshelve_expired() {
 // retrying what it holds).
 void Mission::watch_archive() {
   const std::string error = store_.last_error();
-  bool active = false;
-  for (const Alarm& a : model_.alarms.all())
-    active |= a.key == alarm_key::kArchiveFailing && !a.cleared;
+  const bool active = model_.alarms.active_with_key(alarm_key::kArchiveFailing) != nullptr;
   if (error.empty()) {
     if (active) clear_alarm(alarm_key::kArchiveFailing, "Archive writes succeed again");
     return;

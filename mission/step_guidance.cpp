@@ -43,6 +43,14 @@ bool alarm_open(const MissionModel& m, const std::string& key) {
   return false;
 }
 
+// What the archive holds at the end; not "every step" while its writes fail.
+std::string archive_sentence(const MissionModel& m, const std::string& holds) {
+  if (m.alarms.active_with_key(alarm_key::kArchiveFailing))
+    return "The archive cannot be written (see the alarm): the steps since the failure are not "
+           "stored; they are retried until you quit.";
+  return "The archive holds " + holds;
+}
+
 StepGuidance capture_guidance(const MissionModel& m, int index) {
   StepGuidance g;
   g.title = index == 1 ? "1. Capture" : "3. Recapture";
@@ -129,11 +137,12 @@ StepGuidance live_guidance(const MissionModel& m) {
       g.primary_enabled = true;
       break;
     case MissionState::Done:
-      g = {"Done", "Mission completed. The archive holds every step.", {}, "", "", false};
+      g = {"Done", "Mission completed. " + archive_sentence(m, "every step."), {}, "", "", false};
       break;
     case MissionState::Aborted:
-      g = {"Aborted", "Mission aborted. The archive holds every step up to the abort.", {}, "", "",
-           false};
+      g = {"Aborted", "Mission aborted. " + archive_sentence(m, "every step up to the abort."),
+           {},        "",
+           "",        false};
       break;
   }
   return g;

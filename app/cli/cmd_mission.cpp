@@ -4,7 +4,6 @@
 // takes only as long as its rendering and analysis.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -56,15 +55,12 @@ constexpr double kTickS = 0.1;
 // refused at once), with its key if one is given.
 Expected<std::unique_ptr<SqliteMissionStore>> open_store(const std::string& archive,
                                                          const MissionOptions& o) {
-  SqliteStoreOptions options;
-  options.shutdown_timeout_s = 2;  // past drive_mission's own flush: a failing disk
+  SqliteStoreOptions options = recorder_store_options();
   if (!o.key_file.empty()) {
     auto key = read_key_file(o.key_file);
     if (!key) return key.error();
     options.key = std::move(key).value();
   }
-  if (const char* pages = std::getenv("NADIR_TEST_ARCHIVE_MAX_PAGES"))
-    options.max_page_count = std::atoll(pages);  // fault injection: a full disk, for the tests
   return SqliteMissionStore::open(archive, options);
 }
 

@@ -207,7 +207,7 @@ int run_operator(const nadir::ui::ConsoleOptions& options) {
   std::error_code ec;
   if (const auto dir = std::filesystem::path(archive).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir, ec);
-  auto store = SqliteMissionStore::open(archive);
+  auto store = SqliteMissionStore::open(archive, recorder_store_options());
   if (!store) {
     std::fprintf(stderr, "nadir: %s\n", store.error().message.c_str());
     return 2;

@@ -11,7 +11,13 @@ add_test(NAME gui_replay
 set_tests_properties(gui_replay PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED gui_archive)
 # gui_lost_quit: at 1024x700, a camera that never sees the marker (lost robot
-# shown as lost), then Ctrl+Q mid-mission confirmed (the archive says aborted).
+# shown as lost, its search archived), then Ctrl+Q mid-mission confirmed
+# (the archive says interrupted).
 add_test(NAME gui_lost_quit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_lost_quit_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(gui_lost_quit PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)
+# gui_full_disk: an archive that fills up; the mission stops itself and the
+# console exits 1 with one line (issue 13).
+add_test(NAME gui_full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_full_disk_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(gui_full_disk PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)

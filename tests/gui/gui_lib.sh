@@ -131,9 +131,9 @@ quit_nadir() {
   key ctrl+q
   wait_exit
 }
-# wait_exit: nadir exits, with status 0.
+# wait_exit [STATUS]: nadir exits, with STATUS (default 0).
 wait_exit() {
-  local t0=$EPOCHREALTIME rc
+  local t0=$EPOCHREALTIME rc want=${1:-0}
   while kill -0 "$NADIR_PID" 2>/dev/null; do
     older_than "$t0" "$STEP_TIMEOUT" && fail "nadir still running ${STEP_TIMEOUT}s after Ctrl+Q"
     sleep 0.2
@@ -142,8 +142,8 @@ wait_exit() {
   rc=$?
   NADIR_PID=""
   WIN=""
-  [[ $rc -eq 0 ]] || fail "nadir exited $rc after Ctrl+Q, want 0"
-  log "quit: exit 0; $(tail -n 1 "$ART/nadir.log")"
+  [[ $rc -eq $want ]] || fail "nadir exited $rc after Ctrl+Q, want $want"
+  log "quit: exit $rc; $(tail -n 1 "$ART/nadir.log")"
 }
 
 title() { [[ -n $WIN ]] && DISPLAY=$DISP xdotool getwindowname "$WIN" 2>/dev/null; }

@@ -2,7 +2,8 @@
 # gui_lost_quit: the console at 1024x700 with a nadir camera that never sees
 # the robot's marker (a grey frame played as the camera): at Track the
 # tracking panel shows "--" for range and offsets, "ROBOT LOST" and no
-# centering command, and the red banner is at the top of the window; then
+# centering command, the red banner is at the top of the window, and the
+# UAV's hold and search legs are in the archive; then
 # Ctrl+Q mid-mission asks, and held to confirm ends the mission: the archive
 # says interrupted, reason "operator quit". Prints the console's FPS while
 # tracking.
@@ -69,6 +70,11 @@ px = sys.stdin.buffer.read()
 print(sum(1 for i in range(0, len(px), 3) if abs(px[i] - 220) < 12 and abs(px[i+1] - 45) < 12 and abs(px[i+2] - 45) < 12))")
 ((banner >= 5000)) || fail "no ROBOT LOST banner at the top: $banner warning-red px in the top 40 rows (want >= 5000)"
 log "robot lost: panel '$(tail -n 1 "$NADIR_TRACKING_TRACE")', banner $banner px"
+# The UAV holds over where the robot was last seen, then searches: both archived.
+phase() { count "kind = 'robot_search' AND json_extract(data_json, '\$.phase') = '$1'"; }
+wait_sql "the UAV holding over the last fix" 1 "$(phase holding)"
+wait_sql "a search leg" 1 "$(phase leg)"
+log "archive: the UAV held, then flew $(sql "$(phase leg)") search leg(s)"
 
 # --- 3. Ctrl+Q asks; held to confirm, the mission ends and the console quits ---------
 key ctrl+q

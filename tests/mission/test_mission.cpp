@@ -269,10 +269,8 @@ TEST_F(MissionTest, LowerTimeoutRaisesACaution) {
 TEST_F(MissionTest, ArchiveWriteFailuresRaiseAWarningThenStopTheMission) {
   stereo.has_cable = false;
   reach_choose_site();
-  auto archive_alarm = [&]() -> const Alarm* {
-    for (const Alarm& a : mission->model().alarms.all())
-      if (a.key == alarm_key::kArchiveFailing && !a.cleared) return &a;
-    return nullptr;
+  auto archive_alarm = [&] {
+    return mission->model().alarms.active_with_key(alarm_key::kArchiveFailing);
   };
   // A short failure: one warning (not one per frame), cleared when writes succeed.
   store.set_failure("disk I/O error", 1.0);
@@ -292,6 +290,10 @@ TEST_F(MissionTest, ArchiveWriteFailuresRaiseAWarningThenStopTheMission) {
   for (const MissionEvent& e : mission->model().log)
     said_why |= e.text.find("Mission stopped: the archive cannot be written") == 0;
   EXPECT_TRUE(said_why);
+  // The end screen does not claim the archive holds every step.
+  const std::string end = step_guidance(mission->model()).instruction;
+  EXPECT_NE(end.find("The archive cannot be written"), std::string::npos) << end;
+  EXPECT_EQ(end.find("holds every step"), std::string::npos) << end;
 }
 
 TEST_F(MissionTest, ResumeContinuesFromTheLastState) {
