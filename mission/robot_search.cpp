@@ -19,14 +19,21 @@ std::vector<WorldPoint> expanding_square(WorldPoint centre, double spacing_m, do
   std::vector<WorldPoint> points;
   if (!(spacing_m > 0) || !(radius_m > 0)) return points;
   // North, east, south, west, ...: leg lengths 1, 1, 2, 2, 3, 3, ... spacings.
+  // A corner beyond the radius is pulled onto the circle rather than ending
+  // the pattern there: ending at the first such corner left the diagonals
+  // unsearched past 1.1 m (a robot driven 2 m north-east was never seen
+  // again, tests/mission/test_sim_lost_robot.cpp). The pattern ends at the
+  // first leg that lies wholly outside the circle.
   static const double kDe[] = {0, 1, 0, -1}, kDn[] = {1, 0, -1, 0};
   double e = 0, n = 0;
   for (int leg = 0; leg < 400; ++leg) {
     const double length = spacing_m * double(leg / 2 + 1);
     e += kDe[leg % 4] * length;
     n += kDn[leg % 4] * length;
-    if (std::hypot(e, n) > radius_m + 1e-9) break;
-    points.push_back({centre.east_m + e, centre.north_m + n});
+    const double along_line_m = kDe[leg % 4] != 0 ? n : e;  // the coordinate the leg keeps
+    if (std::abs(along_line_m) > radius_m + 1e-9) break;
+    const double r = std::hypot(e, n), pull = r > radius_m ? radius_m / r : 1.0;
+    points.push_back({centre.east_m + pull * e, centre.north_m + pull * n});
   }
   points.push_back(centre);
   return points;

@@ -16,8 +16,9 @@
 
 namespace nadir {
 
-// The pattern's waypoints (world frame) around the centre, in flying order;
-// the last one is the centre again. Empty for a non-positive spacing.
+// The pattern's waypoints (world frame) around the centre, in flying order:
+// an expanding square whose corners beyond radius_m are pulled onto that
+// circle, then the centre again. Empty for a non-positive spacing.
 std::vector<WorldPoint> expanding_square(WorldPoint centre, double spacing_m, double radius_m);
 
 class RobotSearch {

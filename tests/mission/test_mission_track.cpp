@@ -233,12 +233,18 @@ TEST_F(TrackTest, QuittingMidMissionRecordsItAsInterrupted) {
 
 TEST(RobotSearchPattern, AnExpandingSquareWithinTheRadiusEndingAtTheCentre) {
   const auto points = expanding_square({1, 2}, 0.8, 2.0);
-  ASSERT_EQ(points.size(), 6u);  // 5 legs within 2 m, then back to the centre
+  ASSERT_EQ(points.size(), 10u);  // 9 legs within 2 m, then back to the centre
   EXPECT_NEAR(points[0].east_m, 1.0, 1e-12);
   EXPECT_NEAR(points[0].north_m, 2.8, 1e-12);  // north first
   EXPECT_NEAR(points[1].east_m, 1.8, 1e-12);   // then east
   EXPECT_NEAR(points[2].north_m, 1.2, 1e-12);  // then 2 spacings south
   for (const WorldPoint& p : points) EXPECT_LE(std::hypot(p.east_m - 1, p.north_m - 2), 2.0 + 1e-9);
+  // The corner at (+1.6, +1.6) is pulled onto the circle, on the diagonal:
+  // the diagonals are searched out to the radius.
+  EXPECT_NEAR(points[5].east_m - 1, 2.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(points[5].north_m - 2, 2.0 / std::sqrt(2.0), 1e-12);
+  for (int i : {6, 7})
+    EXPECT_NEAR(std::hypot(points[i].east_m - 1, points[i].north_m - 2), 2.0, 1e-12);
   EXPECT_EQ(points.back().east_m, 1);
   EXPECT_EQ(points.back().north_m, 2);
   EXPECT_TRUE(expanding_square({0, 0}, 0, 2).empty());

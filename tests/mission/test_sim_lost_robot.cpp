@@ -13,13 +13,12 @@
 namespace nadir {
 namespace {
 
-// DISABLED: in its one run (13 min of wall time on a loaded machine) the
-// robot was lost, ROBOT LOST raised, the hold and at least one search leg
-// recorded, but the marker was not found again within 60 s of search; not
-// yet diagnosed (the pattern, the sim's detection range off-centre, or the
-// robot driven farther than the 2 m radius). The search logic itself is
-// tested with fake devices (test_mission_track.cpp).
-TEST(SimLostRobot, DISABLED_DrivenOutOfViewItIsSearchedForAndFoundAgain) {
+// The robot is driven 2.5 m north-east at 1 m/s, out of the nadir camera's
+// view and past the corners of the old pattern, which ended at the first
+// corner beyond the 2 m radius: that one never found it (nor 5 of 16 cases
+// over 8 headings at 2.0 and 2.5 m); the corners pulled onto the circle
+// find all 16 (README, "A lost robot").
+TEST(SimLostRobot, DrivenOutOfViewItIsSearchedForAndFoundAgain) {
   auto sim = SimDevices::create({"flat_no_cables", 3, false});
   ASSERT_TRUE(sim.ok()) << sim.error().message;
   MemoryMissionStore store;
@@ -55,10 +54,11 @@ TEST(SimLostRobot, DISABLED_DrivenOutOfViewItIsSearchedForAndFoundAgain) {
   const Alarm* lost = m.alarms.open_with_key(alarm_key::kTrackLost);
   ASSERT_NE(lost, nullptr);
   EXPECT_EQ(lost->severity, AlarmSeverity::Warning);
+  const int lost_id = lost->id;  // the list grows: no pointer into it past here
 
   for (int i = 0; i < 600 && m.robot_lost; ++i) step();
   EXPECT_FALSE(m.robot_lost) << "the search found the robot";
-  EXPECT_TRUE(m.alarms.find(lost->id)->cleared);
+  EXPECT_TRUE(m.alarms.find(lost_id)->cleared);
 
   int holds = 0, legs = 0, ended = 0;
   for (const EventRecord& e : store.mission(mission.mission_id()).events) {
