@@ -2,6 +2,7 @@
 #include "app/cli/analysis_io.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "engine/common/file_bytes.h"
@@ -73,6 +74,19 @@ void print_analysis_summary(std::FILE* out, const std::string& path, const Loade
   std::fprintf(out, "  analysis %.1f ms (planes %.1f, traversability %.1f, cables %.1f)\n",
                a.timings.total_ms, a.timings.planes_ms, a.timings.traversability_ms,
                a.timings.cables_ms);
+}
+
+Status prepare_out_dir(const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    return Error{out_dir + ": cannot create output directory" +
+                 (ec ? ": " + ec.message() : std::string())};
+  if (Status st = write_file_atomically(out_dir + "/.nadir-write-test", ""); !st)
+    return Error{out_dir + ": output directory is not writable: " + st.error().message};
+  fs::remove(out_dir + "/.nadir-write-test", ec);
+  return Ok{};
 }
 
 }  // namespace nadir::cli

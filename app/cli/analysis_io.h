@@ -29,6 +29,9 @@ Status write_json(const std::string& path, const nlohmann::json& json, int inden
 // Refuses, before any work, an output path that holds a directory, FIFO or
 // device (empty paths and "-" are skipped).
 Status check_output_paths(std::initializer_list<std::string> paths);
+// Creates the output directory if need be and checks that it can be
+// written, before the work that fills it.
+Status prepare_out_dir(const std::string& out_dir);
 
 // The few lines an operator reads first: points, density, acceptable cells,
 // largest region, site, cables, timings. Reports go to stdout, after every

@@ -50,19 +50,6 @@ json pinhole_json(const sim::Pinhole& c) {
           {"cy_px", c.cy_px}};
 }
 
-Status prepare_out_dir(const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
-    return Error{out_dir + ": cannot create output directory" +
-                 (ec ? ": " + ec.message() : std::string())};
-  if (Status st = write_file_atomically(out_dir + "/.nadir-write-test", ""); !st)
-    return Error{out_dir + ": output directory is not writable: " + st.error().message};
-  fs::remove(out_dir + "/.nadir-write-test", ec);
-  return Ok{};
-}
-
 // A disparity range covering the scene's depths, from the ground to the
 // highest cable or the hanging robot.
 StereoParams stereo_params_for_scene(const sim::World& world, const StereoCalibration& calib,
