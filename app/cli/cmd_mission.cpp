@@ -134,7 +134,7 @@ bool ask_operator(Mission& mission, SimDevices& sim) {
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive);
 int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
-                   const std::string& archive);
+                   const std::string& archive, const nlohmann::json& sim_truth);
 int run_linked_mission(const MissionOptions& o);
 int resume_mission(const MissionOptions& o);
 int close_interrupted(const MissionOptions& o);
@@ -201,15 +201,21 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
     mission.update();  // stops the mission itself when the archive cannot be written
   }
   for (; printed < mission.model().log.size(); ++printed) print_event(mission.model().log[printed]);
-  return finish_mission(mission, store, o, archive);
+  nlohmann::json truth = nullptr;  // the simulator's, beside what the mission concluded
+  if (const auto touchdown = sim.touchdown_truth()) {
+    const Eigen::Vector3d& at = touchdown->base_center_m;
+    truth = {{"touchdown_m", {at.x(), at.y(), at.z()}}, {"tilt_deg", touchdown->tilt_deg}};
+  }
+  return finish_mission(mission, store, o, archive, truth);
 }
 
 // The summary, and the exit code: 1 unless the mission completed and every
 // record of it is in the archive. A write failure is the last line.
 int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
-                   const std::string& archive) {
+                   const std::string& archive, const nlohmann::json& sim_truth) {
   const Status flushed = store.flush_for(store.last_error().empty() ? 30.0 : 2.0);
   nlohmann::json summary = summary_json(mission, archive);
+  if (!sim_truth.is_null()) summary["sim_truth"] = sim_truth;
   if (!flushed) {
     summary["outcome"] = "interrupted";
     summary["archive_error"] = flushed.error().message;

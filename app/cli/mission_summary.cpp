@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mission/alarm_keys.h"
+#include "mission/robot_cell.h"
+
 namespace nadir::cli {
 
 nlohmann::json summary_json(const Mission& mission, const std::string& archive) {
@@ -29,15 +32,26 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
     range_sum += s.range_m;
     max_offset = std::max(max_offset, std::hypot(s.north_m, s.east_m));
   }
-  return {{"outcome", m.outcome},
+  // The scripted operator aborts at Choose site when no cell is safe: named
+  // as such, so an experiment tells it from other aborts.
+  const bool no_safe_site = m.outcome == "aborted" && m.site.row < 0 &&
+                            m.alarms.active_with_key(alarm_key::kNoSite) != nullptr;
+  nlohmann::json site = nullptr;
+  if (m.site.row >= 0) {
+    site = {{"row", m.site.row},
+            {"col", m.site.col},
+            {"clearance_m", m.site.clearance_m},
+            {"recommended", m.site.recommended}};
+    if (const CaptureOutcome* c = m.site_capture()) {
+      const WorldPoint p = cell_world_position(*c, m.site.row, m.site.col);
+      site["world_m"] = {p.east_m, p.north_m};  // x east, y north
+    }
+  }
+  return {{"outcome", no_safe_site ? std::string("no_safe_site") : m.outcome},
           {"mission_id", mission.mission_id()},
           {"archive", archive},
           {"duration_s", m.t_s},
-          {"site", m.site.row >= 0 ? nlohmann::json{{"row", m.site.row},
-                                                    {"col", m.site.col},
-                                                    {"clearance_m", m.site.clearance_m},
-                                                    {"recommended", m.site.recommended}}
-                                   : nlohmann::json(nullptr)},
+          {"site", site},
           {"cables_per_view", cables},
           {"measured_rotation_deg", m.measured_rotation_deg},
           {"hidden_cable_warnings", hidden},

@@ -78,6 +78,7 @@ class InProcessDevices : public SimDevices {
       w.robot.stow();
     }
   }
+  std::optional<sim::RobotPose> touchdown_truth() const override { return vehicle_->touchdown(); }
   std::string scene_json() const override {
     std::lock_guard lock(shared_.mutex);
     return sim::scene_to_json(shared_.world.spec).dump();
@@ -141,6 +142,7 @@ class LinkedCameras : public SimDevices {
   }
   void restore(const ResumePoint&) override {}
   std::string scene_json() const override { return sim::scene_to_json(scene_.spec).dump(); }
+  std::optional<sim::RobotPose> touchdown_truth() const override { return std::nullopt; }
 
  private:
   const sim::World scene_;  // never stepped: each view copies it

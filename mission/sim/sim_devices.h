@@ -55,6 +55,9 @@ class SimDevices {
   virtual void restore(const ResumePoint& point) = 0;
   // The scene as JSON, for the mission's record.
   virtual std::string scene_json() const = 0;
+  // The simulator's truth of the robot's last touch-down (experiments and
+  // summaries only); nothing when the vehicle runs in another process.
+  virtual std::optional<sim::RobotPose> touchdown_truth() const = 0;
 };
 
 // The scene's world, as both the in-process devices and sim-vehicle build it.

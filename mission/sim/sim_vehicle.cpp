@@ -135,9 +135,11 @@ void SimVehicle::drive(double forward_m_s, double turn_deg_s) {
 void SimVehicle::step(double dt_s) {
   std::lock_guard lock(shared_.mutex);
   sim::World& w = shared_.world;
+  const bool was_on_ground = w.robot.state() == sim::RobotState::kOnGround;
   step_winch(w, dt_s);
   w.step(dt_s);
   if (winch_ != Winch::Hold && winch_ != Winch::Retract) touch_down_if_landed(w);
+  if (!was_on_ground && w.robot.state() == sim::RobotState::kOnGround) touchdown_ = w.robot.pose();
   if (w.robot.state() == sim::RobotState::kOnGround) {
     if (winch_ == Winch::Retract) lift_if_taut(w);
     if (w.robot.state() == sim::RobotState::kOnGround)
@@ -155,6 +157,11 @@ void SimVehicle::step_winch(sim::World& w, double dt_s) {
 
 // The hanging robot's base reached the ground: it sits down where it is and
 // the winch stops paying out slack.
+std::optional<sim::RobotPose> SimVehicle::touchdown() const {
+  std::lock_guard lock(shared_.mutex);
+  return touchdown_;
+}
+
 void SimVehicle::touch_down_if_landed(sim::World& w) {
   if (w.robot.state() == sim::RobotState::kStowed) return;
   const Eigen::Vector3d base = w.robot.pose().base_center_m;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "engine/sim/world.h"
@@ -51,6 +52,9 @@ class SimVehicle : public VehicleLink {
   // Tension on the line, kilograms: the robot's weight while it hangs.
   double tether_tension_kg() const;
   static constexpr double kRobotMassKg = 6.0;
+  // Where and how tilted the robot came to rest at its last touch-down
+  // (the simulator's truth, for experiments; never for the mission).
+  std::optional<sim::RobotPose> touchdown() const;
 
  private:
   enum class Winch { Hold, UntilTouchDown, Length, Rate, Retract };
@@ -63,6 +67,7 @@ class SimVehicle : public VehicleLink {
   Winch winch_ = Winch::Hold;
   double winch_rate_m_s_ = 0;
   double forward_m_s_ = 0, turn_deg_s_ = 0;
+  std::optional<sim::RobotPose> touchdown_;
   std::vector<VehicleLinkEvent> events_;
 };
 

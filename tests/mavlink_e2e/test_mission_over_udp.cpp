@@ -8,6 +8,7 @@
 //    Done.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -64,6 +65,19 @@ TEST_F(MissionOverUdp, ReachesDoneWithTheSameSiteAndTrackAsInProcess) {
   EXPECT_EQ(b["site"]["row"], a["site"]["row"]);
   EXPECT_EQ(b["site"]["col"], a["site"]["col"]);
   EXPECT_NEAR(b["site"]["clearance_m"].get<double>(), a["site"]["clearance_m"].get<double>(), 0.01);
+  // The site's world position; the simulator's truth of the touch-down only
+  // in process (sim-vehicle keeps its world to itself): the robot landed on
+  // the site, within the UAV's sway.
+  ASSERT_EQ(a["site"]["world_m"].size(), 2u);
+  // (The capture pose crosses the link as float32: the same cell within 1 cm.)
+  EXPECT_NEAR(b["site"]["world_m"][0].get<double>(), a["site"]["world_m"][0].get<double>(), 0.01);
+  ASSERT_TRUE(a.contains("sim_truth")) << a.dump();
+  EXPECT_FALSE(b.contains("sim_truth"));
+  const auto& landed = a["sim_truth"]["touchdown_m"];
+  EXPECT_LT(std::hypot(landed[0].get<double>() - a["site"]["world_m"][0].get<double>(),
+                       landed[1].get<double>() - a["site"]["world_m"][1].get<double>()),
+            0.2);
+  EXPECT_GE(a["sim_truth"]["tilt_deg"].get<double>(), 0.0);
   EXPECT_EQ(b["cables_per_view"], a["cables_per_view"]);
   EXPECT_EQ(b["hidden_cable_warnings"], a["hidden_cable_warnings"]);
   EXPECT_NEAR(b["measured_rotation_deg"].get<double>(), a["measured_rotation_deg"].get<double>(),
