@@ -15,6 +15,7 @@
 #include "mission/mission_reducer.h"
 #include "mission/robot_cell.h"
 #include "mission/site_proposal.h"
+#include "mission/text_format.h"
 
 namespace nadir {
 namespace {
@@ -24,12 +25,6 @@ bool is_ready(std::future<T>& f) {
   if (!f.valid()) return false;
   const auto status = f.wait_for(std::chrono::seconds(0));
   return status != std::future_status::timeout;  // ready, or deferred (runs on get)
-}
-
-std::string format(const char* fmt, double a, double b = 0, double c = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, fmt, a, b, c);
-  return text;
 }
 
 // A frame for the archive: scaled to at most max_width_px, as JPEG.

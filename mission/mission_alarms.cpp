@@ -1,9 +1,8 @@
 // The mission's alarms: raised and cleared as their conditions come and go,
 // acknowledged, shelved and unshelved by the operator. Each an event.
-#include <cstdio>
-
 #include "mission/alarm_keys.h"
 #include "mission/mission.h"
+#include "mission/text_format.h"
 
 namespace nadir {
 namespace {
@@ -49,9 +48,8 @@ bool Mission::shelve(int alarm_id, const std::string& reason, double duration_s)
   // A blocking alarm must be read and acknowledged, not put aside.
   if (!a || blank || a->blocks_progress || !(duration_s > 0) || duration_s > config_.max_shelve_s)
     return false;
-  char text[64];
-  std::snprintf(text, sizeof text, " shelved for %.0f min: ", duration_s / 60);
-  record(model_.operator_name + text + a->text + " (" + reason + ")",
+  record(model_.operator_name + format(" shelved for %.0f min: ", duration_s / 60) + a->text +
+             " (" + reason + ")",
          ev::AlarmShelved{alarm_id, model_.operator_name, reason, now_s() + duration_s});
   return true;
 }
@@ -81,13 +79,10 @@ void Mission::watch_archive() {
     if (active) clear_alarm(alarm_key::kArchiveFailing, "Archive writes succeed again");
     return;
   }
-  if (!active) {
-    char text[64];
-    std::snprintf(text, sizeof text, " (the mission stops after %.0f s of failures)",
-                  kArchiveStopAfterS);
+  if (!active)
     raise_alarm(alarm_key::kArchiveFailing, AlarmSeverity::Warning,
-                "Archive writes failing: " + error + text);
-  }
+                "Archive writes failing: " + error +
+                    format(" (the mission stops after %.0f s of failures)", kArchiveStopAfterS));
   if (store_.write_failing_s() >= kArchiveStopAfterS)
     stop("Mission stopped: the archive cannot be written: " + error,
          "the archive cannot be written: " + error);

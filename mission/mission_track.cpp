@@ -2,22 +2,12 @@
 // alarm per episode, and for a lost robot the ROBOT LOST warning, the hold
 // over the last fix and the search (robot_search.h) until the marker is
 // found again or the operator takes over.
-#include <cstdio>
-
 #include "mission/alarm_keys.h"
 #include "mission/mission.h"
 #include "mission/robot_cell.h"
+#include "mission/text_format.h"
 
 namespace nadir {
-namespace {
-
-std::string format(const char* fmt, double a) {
-  char text[200];
-  std::snprintf(text, sizeof text, fmt, a);
-  return text;
-}
-
-}  // namespace
 
 void Mission::record_track_sample(const TrackObservation& obs) {
   TrackSampleRecord s;

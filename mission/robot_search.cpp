@@ -2,18 +2,10 @@
 #include "mission/robot_search.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "mission/text_format.h"
 
 namespace nadir {
-namespace {
-
-std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, fmt, a, b, c, d);
-  return text;
-}
-
-}  // namespace
 
 std::vector<WorldPoint> expanding_square(WorldPoint centre, double spacing_m, double radius_m) {
   std::vector<WorldPoint> points;

@@ -7,15 +7,10 @@
 #include "mission/alarm_keys.h"
 #include "mission/finish_checks.h"
 #include "mission/site_checks.h"
+#include "mission/text_format.h"
 
 namespace nadir {
 namespace {
-
-std::string format(const char* fmt, double a, double b = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, fmt, a, b);
-  return text;
-}
 
 // ROBOT LOST: what the UAV is doing about it.
 std::string lost_robot_text(const MissionModel& m) {
