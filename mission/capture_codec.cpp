@@ -48,9 +48,11 @@ std::string site_text(bool found, int row, int col) {
   return found ? "cell (" + std::to_string(row) + ", " + std::to_string(col) + ")" : "no site";
 }
 
-// Where the stored summary and the re-analysis disagree.
+// Where the stored summary and the re-analysis disagree. An analysis made
+// by another version of analyze_cloud may differ by design, not by fault.
 void compare_with_stored(const SiteAnalysis& now, const nlohmann::json& stored,
                          const std::string& what, std::vector<std::string>& problems) {
+  if (stored.value("analysis_version", 1) != kAnalysisVersion) return;
   const std::size_t stored_cables =
       stored.contains("cables") && stored["cables"].is_array() ? stored["cables"].size() : 0;
   if (stored_cables != now.cables.cables.size())
@@ -80,11 +82,10 @@ EncodedCapture encode_capture(const CaptureOutcome& o, const AnalysisParams& par
                {}};
   const std::string ply = format_ply_cloud(c.cloud, PlyEncoding::BinaryLittleEndian);
   e.capture.cloud_blob.assign(ply.begin(), ply.end());
-  e.analysis = {
-      o.capture_index, o.t_s, analysis_params_to_json(params).dump(),
-      site_analysis_to_json(o.analysis, c.cloud,
-                            {"capture " + std::to_string(o.capture_index), "stereo"}, params)
-          .dump()};
+  nlohmann::json result = site_analysis_to_json(
+      o.analysis, c.cloud, {"capture " + std::to_string(o.capture_index), "stereo"}, params);
+  result["analysis_version"] = kAnalysisVersion;
+  e.analysis = {o.capture_index, o.t_s, analysis_params_to_json(params).dump(), result.dump()};
   return e;
 }
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "engine/analysis/site_analysis.h"
+#include "engine/analysis/cable_ground.h"
 #include "mission/robot_cell.h"
 
 namespace nadir {
@@ -24,13 +24,13 @@ std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison) {
   std::vector<GroundPoint> hazards =
-      cable_hazards(second.analysis.grid, second.analysis.cables.cables);
+      cable_hazards(second.capture.cloud, second.analysis.grid, second.analysis.cables.cables);
   std::vector<Cable> first_only;
   for (const HiddenCable& h : comparison.hidden)
     if (h.view == 1 && h.cable_index >= 0 &&
         std::size_t(h.cable_index) < first.analysis.cables.cables.size())
       first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
-  for (const GroundPoint& p : cable_hazards(first.analysis.grid, first_only))
+  for (const GroundPoint& p : cable_hazards(first.capture.cloud, first.analysis.grid, first_only))
     hazards.push_back(transfer_ground_point(first, second, p));
   return hazards;
 }

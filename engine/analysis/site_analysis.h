@@ -27,10 +27,19 @@ struct AnalysisTimings {
 inline constexpr const char* kAnalysisTotalCovers[] = {"planes", "cables", "traversability",
                                                        "site"};
 
+// Raised whenever analyze_cloud may give another result for the same cloud
+// and parameters (2: cable points left out of the planes, cables located by
+// their own points). An archive's stored analysis is checked against a
+// re-analysis only when it was made by this version.
+inline constexpr int kAnalysisVersion = 2;
+
 struct SiteAnalysis {
   PlaneGrid grid;
   Traversability traversability;
   CableDetection cables;
+  // Points of the cables themselves (cable_points.h), left out of the grid's
+  // planes; 0 when no cable was detected.
+  int cable_points = 0;
   SiteRecommendation site;
   AnalysisTimings timings;
 };
@@ -46,12 +55,9 @@ struct AnalysisWorkspace {
   PlaneGridScratch planes;
   TraversabilityScratch traversability;
   CableScratch cables;
+  PointCloud ground;                 // the points without the cables' own
   std::vector<GroundPoint> hazards;  // the site stage's input
 };
-
-// The ground points (camera frame) under the cables' pixels: the site keeps
-// its distance from them.
-std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables);
 
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
