@@ -15,7 +15,6 @@ inline constexpr const char* kCameraLost = "camera-lost";
 inline constexpr const char* kArchiveFailing = "archive-failing";
 inline constexpr const char* kTrackLost = "track-lost";           // ROBOT LOST
 inline constexpr const char* kHiddenCable = "hidden-cable";       // :view:cable
-inline constexpr const char* kSiteNearCable = "site-near-cable";  // :row:col
 inline constexpr const char* kUnsafeMove = "unsafe-move";         // :cell (old) or :hazard
 inline constexpr const char* kVehicleLink = "link";  // :what the link reported ("link:link lost")
 

@@ -1,12 +1,7 @@
 // Cables seen only before the rotation become hazards of the site chosen after it.
 #include "mission/cross_view_site.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-
-#include "engine/analysis/site_analysis.h"
+#include "engine/analysis/cable_ground.h"
 #include "mission/robot_cell.h"
 
 namespace nadir {
@@ -23,61 +18,39 @@ GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutco
 std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison) {
-  std::vector<GroundPoint> hazards =
-      cable_hazards(second.analysis.grid, second.analysis.cables.cables);
+  std::vector<GroundPoint> hazards = cable_hazards(
+      second.capture.cloud, second.analysis.grid, second.analysis.cables.cables);
   std::vector<Cable> first_only;
   for (const HiddenCable& h : comparison.hidden)
     if (h.view == 1 && h.cable_index >= 0 &&
         std::size_t(h.cable_index) < first.analysis.cables.cables.size())
       first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
-  for (const GroundPoint& p : cable_hazards(first.analysis.grid, first_only))
+  for (const GroundPoint& p : cable_hazards(first.capture.cloud, first.analysis.grid, first_only))
     hazards.push_back(transfer_ground_point(first, second, p));
   return hazards;
 }
 
+SiteAssessment assess_site_across_views(const CaptureOutcome& first, const CaptureOutcome& second,
+                                        const CableViewComparison& comparison,
+                                        const SiteParams& params, int row, int col) {
+  const std::vector<GroundPoint> hazards = cross_view_cable_hazards(first, second, comparison);
+  return assess_site({second.analysis.grid, second.analysis.traversability, second.capture.cloud,
+                      hazards, params},
+                     row, col);
+}
+
 double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
                        const CableViewComparison& comparison, int row, int col) {
-  const CellPlane& cell = second.analysis.grid.at(row, col);
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const GroundPoint& p : cross_view_cable_hazards(first, second, comparison))
-    nearest = std::min(nearest, std::hypot(p.x_m - cell.centroid_x_m, p.y_m - cell.centroid_y_m));
-  return nearest;
+  return assess_site_across_views(first, second, comparison, SiteParams{}, row, col).hazard_m;
 }
 
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,
-                                               double keep_from_cables_m) {
+                                               const SiteParams& params) {
   const std::vector<GroundPoint> hazards = cross_view_cable_hazards(first, second, comparison);
-  const PlaneGrid& grid = second.analysis.grid;
-  Traversability trav = second.analysis.traversability;
-  if (keep_from_cables_m > 0 && !hazards.empty() && trav.largest_region >= 0 &&
-      std::size_t(trav.largest_region) < trav.regions.size()) {
-    // The cells too near a cable leave the region (its boundary moves in).
-    std::vector<int>& cells = trav.regions[std::size_t(trav.largest_region)].cells;
-    std::vector<int> kept;
-    for (int idx : cells) {
-      const CellPlane& c = grid.cells[std::size_t(idx)];
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const GroundPoint& p : hazards)
-        nearest = std::min(nearest, std::hypot(p.x_m - c.centroid_x_m, p.y_m - c.centroid_y_m));
-      if (nearest >= keep_from_cables_m)
-        kept.push_back(idx);
-      else
-        trav.region_of_cell[std::size_t(idx)] = -1;
-    }
-    if (kept.empty() && !cells.empty()) {
-      SiteRecommendation none;
-      char reason[120];
-      std::snprintf(reason, sizeof reason,
-                    "no cell of the largest traversable region is %.2f m from the cables",
-                    keep_from_cables_m);
-      none.reason = reason;
-      return none;
-    }
-    cells = std::move(kept);
-  }
-  return recommend_site(grid, trav, hazards);
+  return recommend_site({second.analysis.grid, second.analysis.traversability,
+                         second.capture.cloud, hazards, params});
 }
 
 }  // namespace nadir

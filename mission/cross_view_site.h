@@ -23,19 +23,22 @@ std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison);
 
+// How `second`'s cell (row, col) measures up as a site (assess_site), with
+// the cables of both views as hazards.
+SiteAssessment assess_site_across_views(const CaptureOutcome& first, const CaptureOutcome& second,
+                                        const CableViewComparison& comparison,
+                                        const SiteParams& params, int row, int col);
+
 // Distance (m) from the centre of `second`'s cell to the nearest of those
-// points; infinity when there is none.
+// points (assess_site_across_views' hazard_m); infinity when there is none.
 double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
                        const CableViewComparison& comparison, int row, int col);
 
-// The recommendation on `second`'s grid with `second`'s cables plus every
-// cable of `first` that the comparison found in view 1 only. Cells nearer a
-// cable than keep_from_cables_m (by nearest_cable_m, the measure the site
-// check cautions by) are not recommended: the console must not propose a
-// site and then caution against it.
+// The recommendation (recommend_site) on `second`'s grid and cloud with the
+// cables of both views as hazards.
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,
-                                               double keep_from_cables_m = 0);
+                                               const SiteParams& params);
 
 }  // namespace nadir

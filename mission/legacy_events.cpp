@@ -132,7 +132,7 @@ std::vector<MissionEvent> LegacyEventReader::read_transition(const MissionEvent&
       break;
     case MissionState::ChooseSite:
       if (captures_[0] && captures_[1])
-        out.push_back(with(after, propose_site(*captures_[0], *captures_[1], match_)));
+        out.push_back(with(after, propose_site(*captures_[0], *captures_[1], match_, SiteParams::clearance_only())));
       break;
     case MissionState::Track:
       if (captures_[1]) out.push_back(with(after, telemetry_at(*captures_[1], true)));
@@ -146,11 +146,15 @@ std::vector<MissionEvent> LegacyEventReader::read_transition(const MissionEvent&
 std::vector<MissionEvent> LegacyEventReader::read_decision(const MissionEvent& base,
                                                            const json& data) {
   if (data.contains("inside_largest_region"))
-    return {with(base,
-                 ev::SiteChosen{value_or<int>(data, "row", -1), value_or<int>(data, "col", -1),
-                                ev::ChosenBy::Operator, value_or<bool>(data, "recommended", false),
-                                value_or<bool>(data, "inside_largest_region", false),
-                                value_or<double>(data, "clearance_m", 0)})};
+  {
+    ev::SiteChosen chosen;
+    chosen.row = value_or<int>(data, "row", -1);
+    chosen.col = value_or<int>(data, "col", -1);
+    chosen.recommended = value_or<bool>(data, "recommended", false);
+    chosen.inside_largest_region = value_or<bool>(data, "inside_largest_region", false);
+    chosen.clearance_m = value_or<double>(data, "clearance_m", 0);
+    return {with(base, chosen)};
+  }
   if (data.contains("row"))
     return {with(base,
                  ev::SiteAccepted{value_or<int>(data, "row", -1), value_or<int>(data, "col", -1)})};

@@ -12,6 +12,7 @@
 #include "engine/image/image_io.h"
 #include "mission/alarm_keys.h"
 #include "mission/capture_codec.h"
+#include "mission/cross_view_site.h"
 #include "mission/mission_reducer.h"
 #include "mission/robot_cell.h"
 #include "mission/site_proposal.h"
@@ -215,17 +216,28 @@ bool Mission::select_site(int row, int col, ev::ChosenBy by) {
   const std::size_t i = std::size_t(row * c->analysis.grid.cols + col);
   const int largest = t.largest_region >= 0 ? t.regions[std::size_t(t.largest_region)].id : -2;
   const SiteRecommendation& r = model_.recommended_site;
-  ev::SiteChosen chosen{
-      row, col, by, r.found && r.row == row && r.col == col, t.region_of_cell[i] == largest, 0};
-  if (chosen.recommended) chosen.clearance_m = r.clearance_m;
+  ev::SiteChosen chosen;
+  chosen.row = row;
+  chosen.col = col;
+  chosen.by = by;
+  chosen.recommended = r.found && r.row == row && r.col == col;
+  chosen.inside_largest_region = t.region_of_cell[i] == largest;
+  const CaptureOutcome* first = model_.capture(1);
+  const SiteAssessment a =
+      assess_site_across_views(first ? *first : *c, *c, model_.cable_views.value_or(CableViewComparison{}),
+                               model_.analysis_params.site, row, col);
+  chosen.clearance_m = a.clearance_m();
+  chosen.failures = a.failures;
+  chosen.cable_m = a.hazard_m;
+  chosen.footprint_radius_m = a.footprint_radius_m;
+  chosen.tilt_deg = a.ground.tilt_deg;
+  chosen.step_m = a.ground.step_m;
   const std::string cell = "cell (" + std::to_string(row) + ", " + std::to_string(col) + ")";
   record((by == ev::ChosenBy::Recommendation ? "Recommended site selected: " + cell
                                              : model_.operator_name + " chose " + cell) +
-             (chosen.inside_largest_region ? "" : " outside the largest traversable region"),
+             (chosen.inside_largest_region ? "" : " outside the largest traversable region") +
+             (a.safe() ? "" : " (unsafe: " + a.failures.front() + ")"),
          chosen);
-  if (auto caution = cable_caution(model_, config_, row, col))
-    raise_alarm(alarm_key::with(alarm_key::kSiteNearCable, row, col), AlarmSeverity::Caution,
-                caution->text);
   return true;
 }
 
@@ -405,7 +417,7 @@ void Mission::update_rotate() {
 void Mission::on_captures_complete() {
   const ev::SiteProposed proposal =
       propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching,
-                   config_.min_cable_distance_m);
+                   model_.analysis_params.site);
   const SiteRecommendation& r = proposal.recommendation;
   record(r.found ? "Proposed site: cell (" + std::to_string(r.row) + ", " + std::to_string(r.col) +
                        ")" + format(", %.2f m clear", r.clearance_m)

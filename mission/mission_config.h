@@ -17,9 +17,6 @@ struct MissionConfig {
   double yaw_settle_s = 0.5;       // ...for this long (sway must not fake it)
   double yaw_timeout_s = 20;       // then the operator is asked to retry or override
   double site_tolerance_m = 0.08;  // hover this close over the site before lowering
-  // A chosen cell nearer a cable (of either view) than this raises a caution:
-  // the robot (0.3 m tag on top) and its tether need the room.
-  double min_cable_distance_m = 0.3;
   double lower_timeout_s = 120;  // no touch-down by then: caution
   double track_lost_after_s = 2.0;
   // Unsafe moves raise one alarm per episode (alarm_episodes.h); it clears,

@@ -275,7 +275,12 @@ json to_data(const ev::SiteChosen& e) {
           {"by", e.by == ev::ChosenBy::Recommendation ? "recommendation" : "operator"},
           {"recommended", e.recommended},
           {"inside_largest_region", e.inside_largest_region},
-          {"clearance_m", distance_json(e.clearance_m)}};
+          {"clearance_m", distance_json(e.clearance_m)},
+          {"failures", e.failures},
+          {"cable_m", distance_json(e.cable_m)},
+          {"footprint_radius_m", e.footprint_radius_m},
+          {"tilt_deg", e.tilt_deg},
+          {"step_m", e.step_m}};
 }
 ev::SiteChosen from_data(const json& j, Tag<ev::SiteChosen>) {
   const std::string by = field<std::string>(j, "by");
@@ -286,7 +291,12 @@ ev::SiteChosen from_data(const json& j, Tag<ev::SiteChosen>) {
           by == "recommendation" ? ev::ChosenBy::Recommendation : ev::ChosenBy::Operator,
           field<bool>(j, "recommended"),
           field<bool>(j, "inside_largest_region"),
-          distance_field(j, "clearance_m")};
+          distance_field(j, "clearance_m"),
+          field_or<std::vector<std::string>>(j, "failures", {}),
+          j.contains("cable_m") ? distance_field(j, "cable_m") : 0.0,
+          field_or<double>(j, "footprint_radius_m", 0),
+          field_or<double>(j, "tilt_deg", 0),
+          field_or<double>(j, "step_m", 0)};
 }
 
 json to_data(const ev::SiteRefused& e) { return {{"blockers", e.blockers}}; }

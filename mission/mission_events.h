@@ -70,6 +70,12 @@ struct SiteChosen {
   bool recommended = false;  // the cell is the recommended one
   bool inside_largest_region = false;
   double clearance_m = 0;
+  // The site's measures when chosen (assess_site; archives before the
+  // footprint was judged have none of them: no failures, zeros).
+  std::vector<std::string> failures;  // the rules the site breaks
+  double cable_m = 0;                 // to the nearest cable of either view
+  double footprint_radius_m = 0;      // the room the robot needs all round
+  double tilt_deg = 0, step_m = 0;    // the ground under that disc
 };
 struct SiteRefused {
   std::vector<std::string> blockers;

@@ -31,6 +31,10 @@ struct SiteChoice {
   bool inside_largest_region = false;
   double clearance_m = 0;
   bool overridden = false;  // lowered there by an override (the reason is in the log)
+  // Why the robot may not be set down there (SiteChosen::failures): each
+  // blocks accepting the site; only an override with a reason lowers there.
+  std::vector<std::string> failures;
+  double cable_m = 0;  // to the nearest cable of either view (infinity: none)
 };
 
 // Everything an operator sees of a mission at one moment. Built only by

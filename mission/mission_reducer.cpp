@@ -43,7 +43,8 @@ struct Reducer {
     m.recommended_site = p.recommendation;
   }
   void operator()(const ev::SiteChosen& c) {
-    m.site = {c.row, c.col, c.by, c.recommended, c.inside_largest_region, c.clearance_m, false};
+    m.site = {c.row,         c.col, c.by, c.recommended, c.inside_largest_region, c.clearance_m,
+              false,         c.failures, c.cable_m};
   }
   void operator()(const ev::SiteOverridden&) { m.site.overridden = true; }
   void operator()(const ev::LowerProgress& l) { m.lower = l; }

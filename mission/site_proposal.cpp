@@ -8,7 +8,7 @@
 namespace nadir {
 
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match, double keep_from_cables_m) {
+                              CableMatchParams match, const SiteParams& site) {
   ev::SiteProposed p;
   const double yaw_change =
       wrap_heading_deg(second.capture.pose.yaw_deg - first.capture.pose.yaw_deg);
@@ -16,7 +16,7 @@ ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome&
   match.expected_rotation_deg = p.measured_rotation_deg;
   p.cable_views =
       compare_cable_views(first.analysis.cables.cables, second.analysis.cables.cables, match);
-  p.recommendation = recommend_site_across_views(first, second, p.cable_views, keep_from_cables_m);
+  p.recommendation = recommend_site_across_views(first, second, p.cable_views, site);
   return p;
 }
 

@@ -9,9 +9,9 @@
 
 namespace nadir {
 
-// keep_from_cables_m: see recommend_site_across_views (0: old archives,
-// proposed before the mission kept that distance).
+// `site`: what the site must offer (SiteParams::clearance_only() for old
+// archives, proposed before the footprint was judged).
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match, double keep_from_cables_m = 0);
+                              CableMatchParams match, const SiteParams& site);
 
 }  // namespace nadir

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/analysis/cable_ground.h"
 #include "mission/cross_view_site.h"
 
 namespace nadir::ui {
@@ -31,7 +32,7 @@ std::optional<Pixel> cable_pixel_in(const CaptureOutcome& from, const CaptureOut
   const double nx = -std::sin(a), ny = std::cos(a);  // normal of the expected direction
   std::vector<GroundPoint> points;
   std::vector<double> offsets;
-  for (const GroundPoint& g : cable_hazards(from.analysis.grid, {cable})) {
+  for (const GroundPoint& g : cable_hazards(from.capture.cloud, from.analysis.grid, {cable})) {
     points.push_back(transfer_ground_point(from, to, g));
     offsets.push_back(points.back().x_m * nx + points.back().y_m * ny);
   }

@@ -24,6 +24,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobe
                                    require_paired_edges, max_cable_width_m, min_pair_fraction,
                                    max_candidate_lines)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableMatchParams, expected_rotation_deg, tolerance_deg)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SiteParams, robot_length_m, robot_width_m, margin_m, sway_deg,
+                                   max_tilt_deg, max_step_m, step_quantile, min_disc_points,
+                                   cable_clearance_m)
 
 namespace {
 
@@ -149,13 +152,26 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
            std::to_string(static_cast<long long>(kMaxHoughCells)));
   r.real("matching.expected_rotation_deg", p.matching.expected_rotation_deg, -360, 360);
   r.real("matching.tolerance_deg", p.matching.tolerance_deg, 0, 90);
+  const SiteParams& s = p.site;
+  r.real("site.robot_length_m", s.robot_length_m, 0, 10, true);
+  r.real("site.robot_width_m", s.robot_width_m, 0, 10, true);
+  r.real("site.margin_m", s.margin_m, 0, 5);
+  r.real("site.sway_deg", s.sway_deg, 0, 30);
+  r.real("site.max_tilt_deg", s.max_tilt_deg, 0, 45, true);
+  r.real("site.max_step_m", s.max_step_m, 0, 1, true);
+  r.real("site.step_quantile", s.step_quantile, 0.5, 1);
+  r.integer("site.min_disc_points", s.min_disc_points, 3, 10000000);
+  r.real("site.cable_clearance_m", s.cable_clearance_m, 0, 10);
   return r.status();
 }
 
 }  // namespace
 
 nlohmann::json analysis_params_to_json(const AnalysisParams& params) {
-  return {{"terrain", params.terrain}, {"cables", params.cables}, {"matching", params.matching}};
+  return {{"terrain", params.terrain},
+          {"cables", params.cables},
+          {"matching", params.matching},
+          {"site", params.site}};
 }
 
 Expected<AnalysisParams> analysis_params_from_json(const nlohmann::json& json,
@@ -167,6 +183,7 @@ Expected<AnalysisParams> analysis_params_from_json(const nlohmann::json& json,
     merged.at("terrain").get_to(params.terrain);
     merged.at("cables").get_to(params.cables);
     merged.at("matching").get_to(params.matching);
+    merged.at("site").get_to(params.site);
     if (Status s = check_ranges(params, source_name); !s) return s.error();
     return params;
   } catch (const nlohmann::json::exception& e) {

@@ -9,6 +9,7 @@
 #include "engine/cables/cable_params.h"
 #include "engine/cables/cable_views.h"
 #include "engine/common/expected.h"
+#include "engine/terrain/site_params.h"
 #include "engine/terrain/terrain_params.h"
 
 namespace nadir {
@@ -17,6 +18,7 @@ struct AnalysisParams {
   TerrainParams terrain;
   CableParams cables;
   CableMatchParams matching;  // cross-view cable comparison
+  SiteParams site;            // what a deployment site must offer the robot
 };
 
 nlohmann::json analysis_params_to_json(const AnalysisParams& params);

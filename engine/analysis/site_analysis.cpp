@@ -1,8 +1,13 @@
-// The analysis pipeline of one capture; cables feed the site choice as hazards.
+// The analysis pipeline of one capture; cables feed the site choice as hazards
+// (engine/analysis/cable_ground.h).
 #include "engine/analysis/site_analysis.h"
 
 #include <time.h>
 
+#include <algorithm>
+
+#include "engine/analysis/cable_ground.h"
+#include "engine/analysis/cable_points.h"
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
@@ -14,24 +19,7 @@ double thread_cpu_ms() {
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
-// Every few pixels is enough: the site's clearance is measured in decimetres,
-// the pixels are millimetres apart.
-void add_cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables,
-                       std::vector<GroundPoint>& hazards) {
-  constexpr std::size_t kStride = 4;
-  for (const Cable& cable : cables)
-    for (std::size_t k = 0; k < cable.pixels.size(); k += kStride)
-      if (auto xy = pixel_to_ground_m(grid, cable.pixels[k].row, cable.pixels[k].col))
-        hazards.push_back({(*xy)[0], (*xy)[1]});
-}
-
 }  // namespace
-
-std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables) {
-  std::vector<GroundPoint> hazards;
-  add_cable_hazards(grid, cables, hazards);
-  return hazards;
-}
 
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
                            AnalysisWorkspace* workspace) {
@@ -48,14 +36,23 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   result.cables = detect_cables(cloud, params.cables, ws.cables);
   result.timings.cables_ms = step.elapsed_ms();
 
+  // The planes again without the cables' own points, when there are any.
+  step.restart();
+  const std::vector<std::uint8_t> flags = cable_point_flags(
+      cloud, result.grid, result.cables.cables, params.cables.max_cable_width_m);
+  result.cable_points = int(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
+  if (result.cable_points > 0)
+    result.grid = fit_plane_grid(without_flagged(cloud, flags), params.terrain, ws.planes);
+  result.timings.planes_ms += step.elapsed_ms();
+
   step.restart();
   result.traversability = analyze_traversability(result.grid, params.terrain, ws.traversability);
   result.timings.traversability_ms = step.elapsed_ms();
 
   step.restart();
-  ws.hazards.clear();
-  add_cable_hazards(result.grid, result.cables.cables, ws.hazards);
-  result.site = recommend_site(result.grid, result.traversability, ws.hazards);
+  ws.hazards = cable_hazards(cloud, result.grid, result.cables.cables);
+  result.site =
+      recommend_site({result.grid, result.traversability, cloud, ws.hazards, params.site});
   result.timings.site_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;

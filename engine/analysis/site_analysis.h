@@ -31,6 +31,9 @@ struct SiteAnalysis {
   PlaneGrid grid;
   Traversability traversability;
   CableDetection cables;
+  // Points of the cables themselves (cable_points.h), left out of the grid's
+  // planes; 0 when no cable was detected.
+  int cable_points = 0;
   SiteRecommendation site;
   AnalysisTimings timings;
 };
@@ -48,10 +51,6 @@ struct AnalysisWorkspace {
   CableScratch cables;
   std::vector<GroundPoint> hazards;  // the site stage's input
 };
-
-// The ground points (camera frame) under the cables' pixels: the site keeps
-// its distance from them.
-std::vector<GroundPoint> cable_hazards(const PlaneGrid& grid, const std::vector<Cable>& cables);
 
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,

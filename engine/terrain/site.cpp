@@ -1,11 +1,14 @@
-// Site recommendation: the largest region's cell with the most clearance from
-// the region boundary (image edge included), drop-offs and hazard points.
+// Site choice: room for the footprint (distance to the region's border and
+// drop-offs), distance from hazards, then the ground under the footprint.
 #include "engine/terrain/site.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "engine/terrain/cell_geometry.h"
 
@@ -17,6 +20,16 @@ using Point2 = std::array<double, 2>;
 struct Segment {
   Point2 p, q;
 };
+
+std::string text(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string text(const char* fmt, ...) {
+  char buf[256];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  return buf;
+}
 
 // Squared distances throughout: one square root per cell at the end.
 double distance2_to_segment_m2(const Point2& x, const Segment& s) {
@@ -31,6 +44,10 @@ double distance2_to_segment_m2(const Point2& x, const Segment& s) {
 Point2 ground_xy(const PlaneGrid& grid, const CellPlane& cell, double row_px, double col_px) {
   const auto g = terrain_detail::pixel_on_plane(grid, cell, row_px, col_px);
   return {g[0], g[1]};
+}
+
+Point2 cell_centre(const PlaneGrid& grid, const CellPlane& cell) {
+  return ground_xy(grid, cell, 0.5 * (cell.row0 + cell.row1 - 1), 0.5 * (cell.col0 + cell.col1 - 1));
 }
 
 // Edge `dir` (0 right, 1 down, 2 left, 3 up) of a cell as a ground segment
@@ -70,43 +87,36 @@ Segment cell_edge(const PlaneGrid& grid, const CellPlane& cell, int dir) {
   return {m, m};
 }
 
-}  // namespace
+// The grid, the traversability and the region indices agree.
+bool inputs_match(const SiteInputs& in) {
+  const std::size_t n = in.grid.cells.size();
+  const Traversability& t = in.traversability;
+  if (n == 0 || t.region_of_cell.size() != n || in.grid.rows <= 0 || in.grid.cols <= 0)
+    return false;
+  for (const Region& r : t.regions)
+    for (int idx : r.cells)
+      if (idx < 0 || std::size_t(idx) >= n) return false;
+  return true;
+}
 
-SiteRecommendation recommend_site(const PlaneGrid& grid, const Traversability& trav,
-                                  const std::vector<GroundPoint>& hazards_m) {
-  SiteRecommendation site;
-  const std::size_t n = grid.cells.size();
-  if (n == 0 || trav.region_of_cell.size() != n || grid.rows <= 0 || grid.cols <= 0) {
-    site.reason = "terrain analysis does not match the plane grid";
-    return site;
-  }
-  if (trav.largest_region < 0 || std::size_t(trav.largest_region) >= trav.regions.size() ||
-      trav.regions[std::size_t(trav.largest_region)].cells.empty()) {
-    site.reason = "no traversable region: no cell is valid and acceptable";
-    return site;
-  }
-  const int region = trav.largest_region;
-  const Region& cells = trav.regions[std::size_t(region)];
-  for (int idx : cells.cells)
-    if (idx < 0 || std::size_t(idx) >= n) {
-      site.reason = "terrain analysis does not match the plane grid";
-      return site;
-    }
-
-  // Obstacles as ground segments: the region's boundary (borders towards any
-  // cell outside the region or beyond the image edge) and every drop-off.
+// Obstacles as ground segments: the region's border (towards any cell
+// outside it or beyond the image edge) and every drop-off.
+std::vector<Segment> region_obstacles(const SiteInputs& in, int region) {
   static constexpr int kDr[4] = {0, 1, 0, -1}, kDc[4] = {1, 0, -1, 0};
+  const PlaneGrid& grid = in.grid;
+  const Traversability& t = in.traversability;
   std::vector<Segment> obstacles;
-  for (int idx : cells.cells) {
+  for (int idx : t.regions[std::size_t(region)].cells) {
     const CellPlane& cell = grid.cells[std::size_t(idx)];
     for (int dir = 0; dir < 4; ++dir) {
       const int r = cell.row + kDr[dir], c = cell.col + kDc[dir];
       const bool inside = r >= 0 && c >= 0 && r < grid.rows && c < grid.cols &&
-                          trav.region_of_cell[std::size_t(r * grid.cols + c)] == region;
+                          t.region_of_cell[std::size_t(r * grid.cols + c)] == region;
       if (!inside) obstacles.push_back(cell_edge(grid, cell, dir));
     }
   }
-  for (const DropOff& d : trav.dropoffs) {
+  const std::size_t n = grid.cells.size();
+  for (const DropOff& d : t.dropoffs) {
     if (d.cell_a < 0 || d.cell_b < 0 || std::size_t(d.cell_a) >= n || std::size_t(d.cell_b) >= n)
       continue;
     const CellPlane& a = grid.cells[std::size_t(d.cell_a)];
@@ -114,40 +124,159 @@ SiteRecommendation recommend_site(const PlaneGrid& grid, const Traversability& t
     const int dir = b.col > a.col ? 0 : b.row > a.row ? 1 : b.col < a.col ? 2 : 3;
     obstacles.push_back(cell_edge(grid, a, dir));
   }
+  return obstacles;
+}
 
-  std::vector<double> clearance(cells.cells.size(), std::numeric_limits<double>::infinity());
-  std::vector<double> centre_px2(cells.cells.size(), 0.0);
-  const double centre_row = 0.5 * (grid.height_px - 1), centre_col = 0.5 * (grid.width_px - 1);
-  for (std::size_t k = 0; k < cells.cells.size(); ++k) {
-    const CellPlane& cell = grid.cells[std::size_t(cells.cells[k])];
-    const double row_px = 0.5 * (cell.row0 + cell.row1 - 1);
-    const double col_px = 0.5 * (cell.col0 + cell.col1 - 1);
-    const Point2 centre = ground_xy(grid, cell, row_px, col_px);
-    double d2 = std::numeric_limits<double>::infinity();
-    for (const Segment& s : obstacles) d2 = std::min(d2, distance2_to_segment_m2(centre, s));
-    for (const GroundPoint& h : hazards_m) {
-      const double hx = centre[0] - h.x_m, hy = centre[1] - h.y_m;
-      d2 = std::min(d2, hx * hx + hy * hy);
-    }
-    clearance[k] = std::sqrt(d2);
-    centre_px2[k] = (row_px - centre_row) * (row_px - centre_row) +
-                    (col_px - centre_col) * (col_px - centre_col);
+// The distances of a region cell, without the ground under it.
+SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& obstacles,
+                            int region, int idx) {
+  const CellPlane& cell = in.grid.cells[std::size_t(idx)];
+  SiteAssessment a;
+  a.row = cell.row;
+  a.col = cell.col;
+  a.region = region;
+  const Point2 centre = cell_centre(in.grid, cell);
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const Segment& s : obstacles) d2 = std::min(d2, distance2_to_segment_m2(centre, s));
+  a.boundary_m = std::sqrt(d2);
+  d2 = std::numeric_limits<double>::infinity();
+  for (const GroundPoint& h : in.hazards)
+    d2 = std::min(d2, (centre[0] - h.x_m) * (centre[0] - h.x_m) +
+                          (centre[1] - h.y_m) * (centre[1] - h.y_m));
+  a.hazard_m = std::sqrt(d2);
+  a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
+  if (a.boundary_m < a.footprint_radius_m)
+    a.failures.push_back(text("the robot needs %.2f m all round, %.2f m to the region's edge",
+                              a.footprint_radius_m, a.boundary_m));
+  if (a.hazard_m < in.params.cable_clearance_m)
+    a.failures.push_back(
+        text("%.2f m from a cable (keep %.2f m)", a.hazard_m, in.params.cable_clearance_m));
+  return a;
+}
+
+void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessment& a) {
+  const CellPlane& cell = in.grid.at(a.row, a.col);
+  const Point2 centre = cell_centre(in.grid, cell);
+  const SiteParams& p = in.params;
+  a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
+                             p.step_quantile);
+  if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
+    a.failures.push_back(text("%d points under the footprint (at least %d needed)",
+                              a.ground.points, p.min_disc_points));
+    return;
   }
-  // Clearances within a micrometre are ties: the cell nearer the image centre
-  // wins (its view is the least distorted), then the lower index.
+  if (!a.ground.fitted) return;  // judged by room alone (SiteParams::clearance_only)
+  if (a.ground.tilt_deg > p.max_tilt_deg)
+    a.failures.push_back(text("the ground under the footprint tilts %.1f deg (limit %.1f deg)",
+                              a.ground.tilt_deg, p.max_tilt_deg));
+  if (a.ground.step_m > p.max_step_m)
+    a.failures.push_back(text("the ground under the footprint is %.3f m off level (limit %.3f m)",
+                              a.ground.step_m, p.max_step_m));
+}
+
+struct Candidate {
+  SiteAssessment a;
+  double centre_px2 = 0;  // squared pixel distance to the image centre
+};
+
+double centre_px2(const PlaneGrid& grid, const CellPlane& cell) {
+  const double dr = 0.5 * (cell.row0 + cell.row1 - 1) - 0.5 * (grid.height_px - 1);
+  const double dc = 0.5 * (cell.col0 + cell.col1 - 1) - 0.5 * (grid.width_px - 1);
+  return dr * dr + dc * dc;
+}
+
+std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& all) {
+  const Candidate* most = nullptr;
+  for (const Candidate& c : all)
+    if (!most || c.a.clearance_m() > most->a.clearance_m()) most = &c;
+  if (!most) return "the largest traversable region is empty";
+  return text(
+      "no place in the largest traversable region fits the robot (%.2f m all round, %.2f m from "
+      "cables); the most room is %.2f m to its edge and %.2f m from cables",
+      most->a.footprint_radius_m, in.params.cable_clearance_m, most->a.boundary_m,
+      std::min(most->a.hazard_m, 99.0));
+}
+
+}  // namespace
+
+SiteAssessment assess_site(const SiteInputs& in, int row, int col) {
+  SiteAssessment a;
+  a.row = row;
+  a.col = col;
+  if (!inputs_match(in) || row < 0 || col < 0 || row >= in.grid.rows || col >= in.grid.cols) {
+    a.failures.push_back("the cell is outside the analysed grid");
+    return a;
+  }
+  const int idx = row * in.grid.cols + col;
+  const int region = in.traversability.region_of_cell[std::size_t(idx)];
+  if (region < 0 || std::size_t(region) >= in.traversability.regions.size()) {
+    a.failures.push_back("the cell is not traversable");
+    return a;
+  }
+  a = measure_room(in, region_obstacles(in, region), region, idx);
+  judge_ground(in, CellPointIndex(in.cloud, in.grid), a);
+  return a;
+}
+
+SiteRecommendation recommend_site(const SiteInputs& in) {
+  SiteRecommendation site;
+  if (!inputs_match(in)) {
+    site.reason = "terrain analysis does not match the plane grid";
+    return site;
+  }
+  const Traversability& t = in.traversability;
+  const int region = t.largest_region;
+  if (region < 0 || std::size_t(region) >= t.regions.size() ||
+      t.regions[std::size_t(region)].cells.empty()) {
+    site.reason = "no traversable region: no cell is valid and acceptable";
+    return site;
+  }
+  const std::vector<Segment> obstacles = region_obstacles(in, region);
+  std::vector<Candidate> all, roomy;
+  for (int idx : t.regions[std::size_t(region)].cells) {
+    Candidate c{measure_room(in, obstacles, region, idx),
+                centre_px2(in.grid, in.grid.cells[std::size_t(idx)])};
+    (c.a.safe() ? roomy : all).push_back(c);
+  }
+  if (roomy.empty()) {
+    site.reason = no_room_reason(in, all);
+    return site;
+  }
+  // Most clearance first; clearances within a micrometre are ties, and the
+  // cell nearer the image centre (the least distorted view) goes first.
+  std::stable_sort(roomy.begin(), roomy.end(), [](const Candidate& x, const Candidate& y) {
+    return x.a.clearance_m() > y.a.clearance_m();
+  });
   constexpr double kTieM = 1e-6;
-  const double best = *std::max_element(clearance.begin(), clearance.end());
-  std::size_t pick = cells.cells.size();
-  for (std::size_t k = 0; k < cells.cells.size(); ++k) {
-    if (!(clearance[k] >= best - kTieM)) continue;
-    if (pick == cells.cells.size() || centre_px2[k] < centre_px2[pick]) pick = k;
+  const CellPointIndex index(in.cloud, in.grid);
+  std::optional<SiteAssessment> best_refused;
+  for (std::size_t first = 0; first < roomy.size();) {
+    std::size_t last = first + 1;
+    while (last < roomy.size() &&
+           roomy[last].a.clearance_m() >= roomy[first].a.clearance_m() - kTieM)
+      ++last;
+    std::stable_sort(roomy.begin() + std::ptrdiff_t(first), roomy.begin() + std::ptrdiff_t(last),
+                     [](const Candidate& x, const Candidate& y) {
+                       return x.centre_px2 < y.centre_px2;
+                     });
+    for (std::size_t k = first; k < last; ++k) {
+      SiteAssessment& a = roomy[k].a;
+      judge_ground(in, index, a);
+      if (a.safe()) {
+        site.found = true;
+        site.row = a.row;
+        site.col = a.col;
+        site.clearance_m = a.clearance_m();
+        return site;
+      }
+      if (!best_refused) best_refused = a;
+    }
+    first = last;
   }
-  if (pick == cells.cells.size()) pick = 0;  // only if every clearance were NaN
-  const CellPlane& chosen = grid.cells[std::size_t(cells.cells[pick])];
-  site.row = chosen.row;
-  site.col = chosen.col;
-  site.clearance_m = clearance[pick];
-  site.found = true;
+  site.reason = text("%zu places in the largest traversable region fit the robot, but not the "
+                     "ground under them; with the most room: ",
+                     roomy.size()) +
+                best_refused->failures.front();
   return site;
 }
 

@@ -1,36 +1,71 @@
-// Deployment site recommendation: the cell of the largest traversable region
-// farthest from its boundary, from drop-offs and from hazards.
+// Deployment site choice: a place in the largest traversable region where
+// the robot's whole footprint fits at any heading, on level ground, far
+// enough from every cable; and the same measures for any cell an operator
+// picks.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "engine/cloud/point_cloud.h"
+#include "engine/terrain/ground_disc.h"
 #include "engine/terrain/plane_grid.h"
+#include "engine/terrain/site_params.h"
 #include "engine/terrain/traversability.h"
 
 namespace nadir {
 
-// A point on the ground to keep away from (e.g. a cable pixel mapped with
-// pixel_to_ground_m), camera frame metres.
+// A point on the ground to keep away from (e.g. below a cable), camera
+// frame metres.
 struct GroundPoint {
   double x_m = 0, y_m = 0;
+};
+
+// What the site choice looks at.
+struct SiteInputs {
+  const PlaneGrid& grid;
+  const Traversability& traversability;
+  const PointCloud& cloud;  // the points the grid was fitted to
+  const std::vector<GroundPoint>& hazards;
+  SiteParams params;
+};
+
+// How one cell measures up as a site. Distances are camera x/y metres from
+// the cell's centre (the ground point of its central pixel).
+struct SiteAssessment {
+  int row = -1, col = -1;
+  int region = -1;  // index into Traversability::regions; -1: not traversable
+  // To the nearest border of the cell's region (towards a cell outside it or
+  // the image edge) or drop-off, and to the nearest hazard point.
+  double boundary_m = 0;
+  double hazard_m = std::numeric_limits<double>::infinity();
+  double footprint_radius_m = 0;  // the room the robot needs all round
+  GroundDiscFit ground;           // the plane under that disc
+  std::vector<std::string> failures;  // why the robot may not be set down here
+
+  bool safe() const { return failures.empty(); }
+  double clearance_m() const { return boundary_m < hazard_m ? boundary_m : hazard_m; }
 };
 
 struct SiteRecommendation {
   bool found = false;
   int row = -1, col = -1;  // grid cell
-  double clearance_m = 0;  // distance from the cell centre to the nearest obstacle
+  double clearance_m = 0;  // SiteAssessment::clearance_m of that cell
   std::string reason;      // why none was found, when found is false
 };
 
-// Clearance of a region cell = distance (camera x/y, metres) from its centre
-// (the ground point of its central pixel) to the nearest of: the region's
-// boundary (every border segment between a region cell and a non-region cell
-// or the image edge, as the segment between the two pixel-corner ground
-// points), every drop-off border segment, and every hazard point. The cell
-// with the largest clearance wins; within 1 micrometre, the one whose centre
-// pixel is nearer the image centre, then the lower index.
-SiteRecommendation recommend_site(const PlaneGrid& grid, const Traversability& trav,
-                                  const std::vector<GroundPoint>& hazards_m);
+// The measures of cell (row, col); a failure for each rule it breaks:
+// on a traversable region, boundary_m >= footprint_radius_m (so the disc
+// lies on that region's acceptable cells with no drop-off inside),
+// hazard_m >= cable_clearance_m, and the disc's plane within max_tilt_deg
+// and max_step_m from at least min_disc_points points.
+SiteAssessment assess_site(const SiteInputs& in, int row, int col);
+
+// The safe cell of the largest traversable region with the largest
+// clearance; within 1 micrometre, the one nearer the image centre, then the
+// lower index. When none is safe, found is false and the reason says which
+// rule no cell met.
+SiteRecommendation recommend_site(const SiteInputs& in);
 
 }  // namespace nadir

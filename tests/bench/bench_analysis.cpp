@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/cable_ground.h"
 #include "engine/analysis/site_analysis.h"
 #include "engine/cloud/cloud_file.h"
 #include "tests/bench/thesis_analysis.h"
@@ -135,10 +136,13 @@ BENCHMARK(BM_Warm_Traversability)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
 void BM_Warm_Site(benchmark::State& state) {
   const AnalysisParams params;
-  const SiteAnalysis a = analyze_cloud(dense_cloud(), params);
-  const std::vector<GroundPoint> hazards = cable_hazards(a.grid, a.cables.cables);
-  measure(state, "warm_site",
-          [&] { benchmark::DoNotOptimize(recommend_site(a.grid, a.traversability, hazards)); });
+  const PointCloud& cloud = dense_cloud();
+  const SiteAnalysis a = analyze_cloud(cloud, params);
+  const std::vector<GroundPoint> hazards = cable_hazards(cloud, a.grid, a.cables.cables);
+  measure(state, "warm_site", [&] {
+    benchmark::DoNotOptimize(
+        recommend_site({a.grid, a.traversability, cloud, hazards, params.site}));
+  });
 }
 BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 

@@ -63,8 +63,13 @@ TEST(RecommendSiteAcrossViews, KeepsClearOfACableOnlyTheFirstViewSaw) {
   ASSERT_EQ(views.hidden.size(), 1u);
   ASSERT_EQ(views.hidden[0].view, 1);
 
-  const SiteRecommendation alone = two.analysis.site;
-  const SiteRecommendation across = recommend_site_across_views(one, two, views);
+  // The thesis' rule (most clearance wins) shows the effect on this 1.4 m
+  // wide view, too small for the robot's footprint under the default rule.
+  const SiteParams rule = SiteParams::clearance_only();
+  const std::vector<GroundPoint> none;
+  const SiteRecommendation alone = recommend_site(
+      {two.analysis.grid, two.analysis.traversability, two.capture.cloud, none, rule});
+  const SiteRecommendation across = recommend_site_across_views(one, two, views, rule);
   ASSERT_TRUE(alone.found && across.found);
   const PlaneGrid& g = two.analysis.grid;
   const double alone_d = distance_to_line(g.at(alone.row, alone.col), s, -s, 35);
@@ -73,11 +78,17 @@ TEST(RecommendSiteAcrossViews, KeepsClearOfACableOnlyTheFirstViewSaw) {
   EXPECT_GT(across_d, 0.25) << "across both views the site keeps its distance";
   EXPECT_LT(across.clearance_m, alone.clearance_m) << "the cable counts in the clearance";
   EXPECT_LE(across.clearance_m, across_d + 0.05);
-  // The distance a manual choice is checked with: to the nearest cable point
-  // (the ground under the cable's edge pixels: within a few cm of the line).
+  // The distance a manual choice is checked with: to the nearest point
+  // under the cable (its own stereo points: within a few cm of the line).
   EXPECT_LT(nearest_cable_m(one, two, views, alone.row, alone.col), 0.15);
   EXPECT_GT(nearest_cable_m(one, two, views, across.row, across.col), 0.25);
-  EXPECT_NEAR(nearest_cable_m(one, two, views, across.row, across.col), across_d, 0.08);
+  EXPECT_NEAR(nearest_cable_m(one, two, views, across.row, across.col), across_d, 0.04);
+  // Under the default rule the site next to the unseen cable is refused.
+  const SiteAssessment a = assess_site_across_views(one, two, views, SiteParams{}, alone.row,
+                                                    alone.col);
+  ASSERT_FALSE(a.safe());
+  EXPECT_NE(a.failures.back().find("from a cable (keep 0.50 m)"), std::string::npos)
+      << a.failures.back();
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // Site recommendation: clearance from the region boundary (image edge
-// included), drop-offs and hazards; no site without a region.
+// included), drop-offs and hazards (the thesis' rule, SiteParams::
+// clearance_only); room for the robot's footprint, level ground under it and
+// distance from cables (the default rule); no site without a region.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,15 +20,22 @@ using terrain_test::focal_px;
 using terrain_test::platform_on_cells;
 
 struct Analysed {
+  PointCloud cloud;
   PlaneGrid grid;
   Traversability trav;
 };
 
 Analysed analyse(const testing::SyntheticScene& s) {
   Analysed a;
-  a.grid = fit_plane_grid(testing::make_synthetic_cloud(s), TerrainParams{});
+  a.cloud = testing::make_synthetic_cloud(s);
+  a.grid = fit_plane_grid(a.cloud, TerrainParams{});
   a.trav = analyze_traversability(a.grid, TerrainParams{});
   return a;
+}
+
+// The thesis' rule: the most clearance wins, nothing else is required.
+SiteRecommendation clearance_site(const Analysed& a, const std::vector<GroundPoint>& hazards = {}) {
+  return recommend_site({a.grid, a.trav, a.cloud, hazards, SiteParams::clearance_only()});
 }
 
 // Ground point of a cell's central pixel on flat ground at 1.5 m.
@@ -38,7 +47,7 @@ std::array<double, 2> flat_centre(const CellPlane& c, double f) {
 TEST(Site, FlatGroundSiteIsCentral) {
   const testing::SyntheticScene s;
   const Analysed a = analyse(s);
-  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  const SiteRecommendation site = clearance_site(a);
   ASSERT_TRUE(site.found) << site.reason;
   // Rows 14 and 15 are equally far (232 px) from the top/bottom image edge;
   // among the many columns that far from the side edges, column 15 (centre
@@ -52,7 +61,7 @@ TEST(Site, HazardsPushTheSiteAway) {
   const testing::SyntheticScene s;
   const Analysed a = analyse(s);
   const std::vector<GroundPoint> hazard{{0.0, 0.0}};  // under the image centre
-  const SiteRecommendation site = recommend_site(a.grid, a.trav, hazard);
+  const SiteRecommendation site = clearance_site(a, hazard);
   ASSERT_TRUE(site.found);
   const auto centre = flat_centre(a.grid.at(site.row, site.col), focal_px(s));
   const double to_hazard = std::hypot(centre[0], centre[1]);
@@ -66,7 +75,7 @@ TEST(Site, HazardsPushTheSiteAway) {
   // A line of hazards (a cable on the ground) along the vertical centre line.
   std::vector<GroundPoint> cable;
   for (int k = -60; k <= 60; ++k) cable.push_back({0.1, 0.01 * k});
-  const SiteRecommendation away = recommend_site(a.grid, a.trav, cable);
+  const SiteRecommendation away = clearance_site(a, cable);
   ASSERT_TRUE(away.found);
   const auto c2 = flat_centre(a.grid.at(away.row, away.col), focal_px(s));
   EXPECT_LT(c2[0], 0.0);  // the wider side, left of the cable
@@ -75,7 +84,7 @@ TEST(Site, HazardsPushTheSiteAway) {
 
 TEST(Site, StaysOffThePlatformAndAwayFromItsEdges) {
   const Analysed a = analyse(platform_on_cells(10, 20, 10, 20, 0.1));
-  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  const SiteRecommendation site = clearance_site(a);
   ASSERT_TRUE(site.found);
   EXPECT_EQ(a.trav.region_of_cell[std::size_t(site.row * 30 + site.col)], 0);
   // The ground ring is at most 10 cells wide: clearance is bounded by half a
@@ -90,7 +99,7 @@ TEST(Site, DropOffInsideTheRegionCounts) {
   const testing::SyntheticScene s;
   Analysed a = analyse(s);
   a.trav.dropoffs.push_back({14 * 30 + 15, 15 * 30 + 15, 0.06});
-  const SiteRecommendation site = recommend_site(a.grid, a.trav, {});
+  const SiteRecommendation site = clearance_site(a);
   ASSERT_TRUE(site.found);
   EXPECT_FALSE(site.row == 14 && site.col == 15);
   EXPECT_LT(site.clearance_m, 232.0 * 1.5 / focal_px(s) - 1e-3);
@@ -99,18 +108,92 @@ TEST(Site, DropOffInsideTheRegionCounts) {
 TEST(Site, NoRegionMeansNoSite) {
   const PlaneGrid empty = fit_plane_grid(PointCloud{}, TerrainParams{});
   const Traversability t = analyze_traversability(empty, TerrainParams{});
-  const SiteRecommendation site = recommend_site(empty, t, {});
+  const PointCloud none_cloud;
+  const SiteRecommendation site = recommend_site({empty, t, none_cloud, {}, SiteParams{}});
   EXPECT_FALSE(site.found);
   EXPECT_FALSE(site.reason.empty());
 
   PointCloud holes = testing::make_synthetic_cloud(testing::SyntheticScene{});
   holes.points.clear();
   const PlaneGrid g = fit_plane_grid(holes, TerrainParams{});
-  const SiteRecommendation none = recommend_site(g, analyze_traversability(g, TerrainParams{}), {});
+  const Traversability tg = analyze_traversability(g, TerrainParams{});
+  const SiteRecommendation none = recommend_site({g, tg, holes, {}, SiteParams{}});
   EXPECT_FALSE(none.found);
   EXPECT_NE(none.reason.find("no traversable region"), std::string::npos);
 
-  EXPECT_FALSE(recommend_site(g, Traversability{}, {}).found);  // mismatched inputs
+  const Traversability mismatched;
+  EXPECT_FALSE(recommend_site({g, mismatched, holes, {}, SiteParams{}}).found);
+}
+
+// The default rule on flat ground: the central cell, with room for the
+// robot's disc (0.39 m half diagonal with margin + 1.5 m x tan 1 deg sway).
+TEST(SiteFootprint, FlatGroundFitsTheRobot) {
+  const Analysed a = analyse(testing::SyntheticScene{});
+  const SiteParams params;
+  const SiteRecommendation site = recommend_site({a.grid, a.trav, a.cloud, {}, params});
+  ASSERT_TRUE(site.found) << site.reason;
+  EXPECT_EQ(site.row, 14);
+  EXPECT_EQ(site.col, 15);
+  const SiteAssessment s = assess_site({a.grid, a.trav, a.cloud, {}, params}, site.row, site.col);
+  EXPECT_TRUE(s.safe());
+  EXPECT_NEAR(s.footprint_radius_m, 0.5 * std::hypot(0.6, 0.5) + 1.5 * std::tan(M_PI / 180), 1e-3);
+  EXPECT_GE(s.boundary_m, s.footprint_radius_m);
+  EXPECT_LT(s.ground.tilt_deg, 0.1);
+  EXPECT_LT(s.ground.step_m, 0.002);
+  EXPECT_GT(s.ground.points, 10000);
+}
+
+// A corner cell has ground as flat as the centre's, but no room for the robot.
+TEST(SiteFootprint, ACellTooNearTheEdgeIsRefused) {
+  const Analysed a = analyse(testing::SyntheticScene{});
+  const SiteAssessment s = assess_site({a.grid, a.trav, a.cloud, {}, SiteParams{}}, 2, 3);
+  ASSERT_FALSE(s.safe());
+  EXPECT_NE(s.failures.front().find("the robot needs 0.42 m all round"), std::string::npos)
+      << s.failures.front();
+  EXPECT_LT(s.boundary_m, s.footprint_radius_m);
+}
+
+// Cable clearance is a rule, not a trade-off: 0.5 m by default.
+TEST(SiteFootprint, ACableNearerThanTheClearanceRefusesTheCell) {
+  const Analysed a = analyse(testing::SyntheticScene{});
+  const std::vector<GroundPoint> cable{{0.0, 0.0}, {0.0, 0.3}, {0.0, -0.3}};
+  const SiteInputs in{a.grid, a.trav, a.cloud, cable, SiteParams{}};
+  const SiteAssessment centre = assess_site(in, 14, 15);
+  ASSERT_FALSE(centre.safe());
+  EXPECT_NE(centre.failures.back().find("from a cable (keep 0.50 m)"), std::string::npos);
+  // The image is 1.4 m wide at 1.5 m: no place is both 0.42 m from its edge
+  // and 0.5 m from a cable along its middle.
+  const SiteRecommendation site = recommend_site(in);
+  EXPECT_FALSE(site.found);
+  EXPECT_NE(site.reason.find("fits the robot"), std::string::npos) << site.reason;
+  SiteParams near;
+  near.cable_clearance_m = 0.2;
+  const SiteRecommendation ok = recommend_site({a.grid, a.trav, a.cloud, cable, near});
+  ASSERT_TRUE(ok.found) << ok.reason;
+  EXPECT_GE(assess_site({a.grid, a.trav, a.cloud, cable, near}, ok.row, ok.col).hazard_m, 0.2);
+}
+
+// Ground steeper than the touchdown limit: every cell is acceptable for
+// driving (12 deg < the 20 deg cap on sparse clouds does not apply: the
+// dense limit is 2100 / 341 = 6.2 deg, so use a looser terrain limit), but
+// the robot may not be set down on it.
+TEST(SiteFootprint, TiltedGroundIsRefusedAtTouchdown) {
+  testing::SyntheticScene scene;
+  scene.ground_height_m = testing::tilted_ground(12);
+  Analysed a;
+  a.cloud = testing::make_synthetic_cloud(scene);
+  TerrainParams loose;
+  loose.density_limit_base = 1e5;
+  a.grid = fit_plane_grid(a.cloud, loose);
+  a.trav = analyze_traversability(a.grid, loose);
+  ASSERT_GE(a.trav.largest_region, 0);
+  const SiteRecommendation site = recommend_site({a.grid, a.trav, a.cloud, {}, SiteParams{}});
+  EXPECT_FALSE(site.found);
+  EXPECT_NE(site.reason.find("tilts 12.0 deg (limit 10.0 deg)"), std::string::npos)
+      << site.reason;
+  SiteParams steep;
+  steep.max_tilt_deg = 15;
+  EXPECT_TRUE(recommend_site({a.grid, a.trav, a.cloud, {}, steep}).found);
 }
 
 // Not a benchmark (those live in tests/bench): prints the cost of a dense
@@ -125,7 +208,7 @@ TEST(Site, ReportsDenseCloudTiming) {
     const auto t1 = std::chrono::steady_clock::now();
     const Traversability t = analyze_traversability(g, TerrainParams{});
     const auto t2 = std::chrono::steady_clock::now();
-    const SiteRecommendation site = recommend_site(g, t, {});
+    const SiteRecommendation site = recommend_site({g, t, cloud, {}, SiteParams{}});
     const auto t3 = std::chrono::steady_clock::now();
     ASSERT_TRUE(site.found);
     fit_ms = std::min(fit_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());

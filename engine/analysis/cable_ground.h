@@ -1,0 +1,36 @@
+// Where a detected cable is over the ground: the vertical projection of its
+// own stereo points (the cable's pixels matched as something well above the
+// ground), not the shadow of its pixels' rays on the ground plane, which
+// lies farther out from the camera by the ratio of the two depths.
+#pragma once
+
+#include <vector>
+
+#include "engine/cables/cable_detector.h"
+#include "engine/cloud/point_cloud.h"
+#include "engine/terrain/plane_grid.h"
+#include "engine/terrain/site.h"
+
+namespace nadir {
+
+struct CableGround {
+  std::vector<GroundPoint> below_m;  // camera x/y under the cable, metres
+  int elevated_points = 0;           // its own points found above the ground (0: see below)
+  double height_m = 0;               // their median height above the ground beside them
+};
+
+// A cable point is the nearest point to the camera within a few pixels of
+// an edge pixel, standing at least min_height_m above the farthest point
+// there (the ground beside the cable; cell planes will not do, a cable
+// pulls them). Where an edge pixel has none (a stretch matched as ground,
+// or holes), its ray at the cable's median depth stands in (the ray's
+// ground shadow when no point of the cable stands out), so no part of a
+// cable is ever dropped from the hazards.
+CableGround locate_cable(const PointCloud& cloud, const PlaneGrid& grid, const Cable& cable,
+                         double min_height_m = 0.05);
+
+// Every cable's below_m points, for the site to keep its distance from.
+std::vector<GroundPoint> cable_hazards(const PointCloud& cloud, const PlaneGrid& grid,
+                                       const std::vector<Cable>& cables);
+
+}  // namespace nadir

@@ -1,0 +1,58 @@
+// SiteParams: what a deployment site must offer the robot — room for its
+// footprint at any heading, level ground under it, and distance from cables.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace nadir {
+
+struct SiteParams {
+  // The robot's footprint (the simulated robot's 0.50 x 0.40 m by default)
+  // and the margin kept around it on every side.
+  double robot_length_m = 0.50;
+  double robot_width_m = 0.40;
+  double margin_m = 0.05;
+  // Roll/pitch amplitude of the hovering UAV: the robot touches down up to
+  // height x tan(sway) from the point under the winch. 1 deg is the
+  // simulated vehicle's sway; a gusty day needs more.
+  double sway_deg = 1.0;
+  // The ground under the footprint: the plane fitted to every point in the
+  // footprint's disc may tilt this much, and the points may stand this far
+  // off it (the step_quantile of |residual|, so that a few stereo outliers
+  // do not veto a flat site, while a step under a tenth of the disc still
+  // does). 10 deg and 0.04 m are the limits a touchdown is judged by.
+  double max_tilt_deg = 10;
+  double max_step_m = 0.04;
+  double step_quantile = 0.99;
+  // A disc with fewer points than this says nothing about the ground.
+  int min_disc_points = 200;
+  // The horizontal distance kept between the site centre and the vertical
+  // projection of every elevated cable: the footprint's half diagonal
+  // (0.32 m), its margin and the tether's sway with a few centimetres to
+  // spare. Below it the site is refused, not cautioned.
+  double cable_clearance_m = 0.5;
+
+  // The thesis' rule, which archives made before the footprint was judged
+  // were proposed by: the most clearance wins, with no room, ground or cable
+  // distance required.
+  static SiteParams clearance_only() {
+    SiteParams p;
+    p.robot_length_m = p.robot_width_m = p.margin_m = p.sway_deg = 0;
+    p.max_tilt_deg = 90;
+    p.max_step_m = 1e9;
+    p.min_disc_points = 0;
+    p.cable_clearance_m = 0;
+    return p;
+  }
+
+  // Radius of the disc that covers the footprint with its margin at any
+  // heading, grown by the touchdown scatter from height_m above the ground.
+  double footprint_radius_m(double height_m) const {
+    const double half_diagonal =
+        0.5 * std::hypot(robot_length_m + 2 * margin_m, robot_width_m + 2 * margin_m);
+    return half_diagonal + std::max(0.0, height_m) * std::tan(sway_deg * M_PI / 180);
+  }
+};
+
+}  // namespace nadir
