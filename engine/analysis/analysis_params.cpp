@@ -15,8 +15,8 @@ namespace nadir {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TerrainParams, grid_rows, grid_cols, min_points_per_cell,
                                    density_limit_base, robot_slope_limit_deg,
-                                   max_normal_difference_deg, max_border_dropoff_m,
-                                   compute_kurtosis)
+                                   max_normal_difference_deg, median_neighbor_angle,
+                                   max_border_dropoff_m, compute_kurtosis)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobel_threshold,
                                    theta_bins, rho_bins, min_votes, primary_ratio, secondary_ratio,
                                    secondary_min_rho_separation_bins, theta_subdivisions,
@@ -25,7 +25,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobe
                                    max_candidate_lines)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableMatchParams, expected_rotation_deg, tolerance_deg)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SiteParams, robot_length_m, robot_width_m, margin_m, sway_deg,
-                                   max_tilt_deg, max_step_m, step_quantile, min_disc_points,
+                                   room_on_acceptable_cells, max_cell_slope_deg, max_tilt_deg, max_step_m, step_quantile, min_disc_points,
                                    cable_clearance_m)
 
 namespace {
@@ -157,6 +157,7 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.real("site.robot_width_m", s.robot_width_m, 0, 10, true);
   r.real("site.margin_m", s.margin_m, 0, 5);
   r.real("site.sway_deg", s.sway_deg, 0, 30);
+  r.real("site.max_cell_slope_deg", s.max_cell_slope_deg, 0, 89.9, true);
   r.real("site.max_tilt_deg", s.max_tilt_deg, 0, 45, true);
   r.real("site.max_step_m", s.max_step_m, 0, 1, true);
   r.real("site.step_quantile", s.step_quantile, 0.5, 1);

@@ -378,22 +378,31 @@ void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buff
 }
 #undef NADIR_ADD_POINT
 
-// Mean angle to the valid 8-neighbours of every valid cell.
-void neighbour_angles(PlaneGrid& grid) {
+// Angle to the valid 8-neighbours of every valid cell: their mean (the
+// thesis), or their median, which one odd neighbour cannot move.
+void neighbour_angles(PlaneGrid& grid, bool median) {
   for (CellPlane& cell : grid.cells) {
     if (!cell.valid) continue;
-    double total = 0;
+    double angles[8];
     int count = 0;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         if (dr == 0 && dc == 0) continue;
         const CellPlane& other = grid.at(cell.row + dr, cell.col + dc);
-        if (!other.valid) continue;
-        total += angle_between_deg(cell.normal, other.normal);
-        ++count;
+        if (other.valid) angles[count++] = angle_between_deg(cell.normal, other.normal);
       }
     cell.valid_neighbors = count;
-    cell.neighbor_angle_deg = count > 0 ? total / count : 0.0;
+    if (count == 0) {
+      cell.neighbor_angle_deg = 0;
+    } else if (median) {
+      std::sort(angles, angles + count);
+      cell.neighbor_angle_deg =
+          count % 2 ? angles[count / 2] : 0.5 * (angles[count / 2 - 1] + angles[count / 2]);
+    } else {
+      double total = 0;
+      for (int k = 0; k < count; ++k) total += angles[k];
+      cell.neighbor_angle_deg = total / count;
+    }
   }
 }
 
@@ -444,7 +453,7 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
     }
   }
   grid.mean_points_per_cell = valid > 0 ? valid_points / valid : 0.0;
-  neighbour_angles(grid);
+  neighbour_angles(grid, params.median_neighbor_angle);
   if (params.compute_kurtosis) kurtosis(cloud, grid, b);
   return grid;
 }

@@ -99,21 +99,29 @@ bool inputs_match(const SiteInputs& in) {
   return true;
 }
 
-// Obstacles as ground segments: the region's border (towards any cell
-// outside it or beyond the image edge) and every drop-off.
+// Whether a cell counts as ground the footprint may cover: a cell of the
+// region, or (SiteParams::room_on_acceptable_cells false) any cell with
+// points whose plane is within the robot's slope cap.
+bool room_cell(const SiteInputs& in, int r, int c, int region) {
+  if (r < 0 || c < 0 || r >= in.grid.rows || c >= in.grid.cols) return false;
+  const std::size_t i = std::size_t(r * in.grid.cols + c);
+  if (in.params.room_on_acceptable_cells) return in.traversability.region_of_cell[i] == region;
+  const CellPlane& cell = in.grid.cells[i];
+  return cell.valid && cell.slope_deg <= in.params.max_cell_slope_deg;
+}
+
+// Obstacles as ground segments: the border of the ground the footprint may
+// cover (towards any other cell or beyond the image edge) and every drop-off.
 std::vector<Segment> region_obstacles(const SiteInputs& in, int region) {
   static constexpr int kDr[4] = {0, 1, 0, -1}, kDc[4] = {1, 0, -1, 0};
   const PlaneGrid& grid = in.grid;
   const Traversability& t = in.traversability;
   std::vector<Segment> obstacles;
-  for (int idx : t.regions[std::size_t(region)].cells) {
-    const CellPlane& cell = grid.cells[std::size_t(idx)];
-    for (int dir = 0; dir < 4; ++dir) {
-      const int r = cell.row + kDr[dir], c = cell.col + kDc[dir];
-      const bool inside = r >= 0 && c >= 0 && r < grid.rows && c < grid.cols &&
-                          t.region_of_cell[std::size_t(r * grid.cols + c)] == region;
-      if (!inside) obstacles.push_back(cell_edge(grid, cell, dir));
-    }
+  for (const CellPlane& cell : grid.cells) {
+    if (!room_cell(in, cell.row, cell.col, region)) continue;
+    for (int dir = 0; dir < 4; ++dir)
+      if (!room_cell(in, cell.row + kDr[dir], cell.col + kDc[dir], region))
+        obstacles.push_back(cell_edge(grid, cell, dir));
   }
   const std::size_t n = grid.cells.size();
   for (const DropOff& d : t.dropoffs) {
@@ -186,15 +194,21 @@ double centre_px2(const PlaneGrid& grid, const CellPlane& cell) {
 }
 
 std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& all) {
-  const Candidate* most = nullptr;
-  for (const Candidate& c : all)
-    if (!most || c.a.clearance_m() > most->a.clearance_m()) most = &c;
-  if (!most) return "the largest traversable region is empty";
-  return text(
-      "no place in the largest traversable region fits the robot (%.2f m all round, %.2f m from "
-      "cables); the most room is %.2f m to its edge and %.2f m from cables",
-      most->a.footprint_radius_m, in.params.cable_clearance_m, most->a.boundary_m,
-      std::min(most->a.hazard_m, 99.0));
+  if (all.empty()) return "the largest traversable region is empty";
+  int roomy = 0, clear = 0;
+  double most_room = 0;
+  for (const Candidate& c : all) {
+    roomy += c.a.boundary_m >= c.a.footprint_radius_m;
+    clear += c.a.hazard_m >= in.params.cable_clearance_m;
+    most_room = std::max(most_room, c.a.boundary_m);
+  }
+  if (roomy == 0)
+    return text("no place in the largest traversable region has room for the robot (%.2f m all "
+                "round; at most %.2f m)",
+                all.front().a.footprint_radius_m, most_room);
+  return text("of the largest traversable region's %zu cells, %d have room for the robot and %d "
+              "are %.2f m from cables, none both",
+              all.size(), roomy, clear, in.params.cable_clearance_m);
 }
 
 }  // namespace

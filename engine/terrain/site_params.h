@@ -17,6 +17,13 @@ struct SiteParams {
   // height x tan(sway) from the point under the winch. 1 deg is the
   // simulated vehicle's sway; a gusty day needs more.
   double sway_deg = 1.0;
+  // The ground the footprint's disc may cover: acceptable cells of the
+  // site's region (true), or any cell with points whose plane is within
+  // max_cell_slope_deg (false), the plane fitted over the whole disc then
+  // judging the ground. The per-cell test rejects much flat ground on
+  // stereo's structured noise (issue 11), which leaves no room at all.
+  bool room_on_acceptable_cells = false;
+  double max_cell_slope_deg = 20;
   // The ground under the footprint: the plane fitted to every point in the
   // footprint's disc may tilt this much, and the points may stand this far
   // off it (the step_quantile of |residual|, so that a few stereo outliers
@@ -43,6 +50,7 @@ struct SiteParams {
     p.max_step_m = 1e9;
     p.min_disc_points = 0;
     p.cable_clearance_m = 0;
+    p.room_on_acceptable_cells = true;
     return p;
   }
 

@@ -24,6 +24,11 @@ struct TerrainParams {
   double robot_slope_limit_deg = 20;
   // Traversability edge: normals of 4-adjacent cells differ by less than this.
   double max_normal_difference_deg = 7;
+  // The neighbour angle a cell is judged by (with its slope, against the
+  // limit): the median over its valid 8-neighbours, so that one odd
+  // neighbour (a cell under an undetected cable, a stray plane) does not
+  // reject every flat cell around it; false: the thesis' mean.
+  bool median_neighbor_angle = true;
   // Traversability edge: the two planes' heights along their shared border
   // differ by less than this (metres); otherwise the border is a drop-off.
   // 0.04 m is the thesis' documented value (its code used 0.07).
