@@ -53,7 +53,8 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
 
   step.restart();
   ws.hazards = cable_hazards(cloud, result.grid, result.cables.cables);
-  result.site = recommend_site(result.grid, result.traversability, ws.hazards);
+  result.site =
+      recommend_site({result.grid, result.traversability, cloud, ws.hazards, params.site});
   result.timings.site_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;
