@@ -25,7 +25,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobe
                                    max_candidate_lines)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableMatchParams, expected_rotation_deg, tolerance_deg)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SiteParams, robot_length_m, robot_width_m, margin_m, sway_deg,
-                                   room_on_acceptable_cells, max_cell_slope_deg, max_tilt_deg, max_step_m, step_quantile, min_disc_points,
+                                   room_on_acceptable_cells, max_cell_slope_deg, min_disc_coverage,
+                                   max_tilt_deg, max_step_m, step_quantile, min_disc_points,
                                    cable_clearance_m)
 
 namespace {
@@ -158,6 +159,7 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.real("site.margin_m", s.margin_m, 0, 5);
   r.real("site.sway_deg", s.sway_deg, 0, 30);
   r.real("site.max_cell_slope_deg", s.max_cell_slope_deg, 0, 89.9, true);
+  r.real("site.min_disc_coverage", s.min_disc_coverage, 0, 1);
   r.real("site.max_tilt_deg", s.max_tilt_deg, 0, 45, true);
   r.real("site.max_step_m", s.max_step_m, 0, 1, true);
   r.real("site.step_quantile", s.step_quantile, 0.5, 1);

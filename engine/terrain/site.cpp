@@ -100,14 +100,18 @@ bool inputs_match(const SiteInputs& in) {
 }
 
 // Whether a cell counts as ground the footprint may cover: a cell of the
-// region, or (SiteParams::room_on_acceptable_cells false) any cell with
-// points whose plane is within the robot's slope cap.
+// region (SiteParams::room_on_acceptable_cells), or else any cell but a
+// steep one (over max_cell_slope_deg: a block's side, a cable no view
+// detected); holes and the image edge are then judged by the disc's
+// coverage, and the ground by the plane over the whole disc.
 bool room_cell(const SiteInputs& in, int r, int c, int region) {
-  if (r < 0 || c < 0 || r >= in.grid.rows || c >= in.grid.cols) return false;
-  const std::size_t i = std::size_t(r * in.grid.cols + c);
-  if (in.params.room_on_acceptable_cells) return in.traversability.region_of_cell[i] == region;
+  const bool in_grid = r >= 0 && c >= 0 && r < in.grid.rows && c < in.grid.cols;
+  const std::size_t i = in_grid ? std::size_t(r * in.grid.cols + c) : 0;
+  if (in.params.room_on_acceptable_cells)
+    return in_grid && in.traversability.region_of_cell[i] == region;
+  if (!in_grid) return true;
   const CellPlane& cell = in.grid.cells[i];
-  return cell.valid && cell.slope_deg <= in.params.max_cell_slope_deg;
+  return !cell.valid || cell.slope_deg <= in.params.max_cell_slope_deg;
 }
 
 // Obstacles as ground segments: the border of the ground the footprint may
@@ -154,12 +158,21 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   a.hazard_m = std::sqrt(d2);
   a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
   if (a.boundary_m < a.footprint_radius_m)
-    a.failures.push_back(text("the robot needs %.2f m all round, %.2f m to the region's edge",
+    a.failures.push_back(text("the robot needs %.2f m all round, %.2f m to an edge or drop-off",
                               a.footprint_radius_m, a.boundary_m));
   if (a.hazard_m < in.params.cable_clearance_m)
     a.failures.push_back(
         text("%.2f m from a cable (keep %.2f m)", a.hazard_m, in.params.cable_clearance_m));
   return a;
+}
+
+// The share of the disc's pixels that hold a point: the disc's area over a
+// pixel's ground area at the cell's depth. 1 without a camera model.
+double disc_coverage(const PlaneGrid& grid, const CellPlane& cell, double radius_m, int points) {
+  const double z = cell.centroid_z_m;
+  if (!grid.has_camera || !(z > 0) || grid.fx_px <= 0 || grid.fy_px <= 0) return 1.0;
+  const double pixels = M_PI * radius_m * radius_m * grid.fx_px * grid.fy_px / (z * z);
+  return std::min(1.0, points / pixels);
 }
 
 void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessment& a) {
@@ -171,6 +184,13 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
   if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
     a.failures.push_back(text("%d points under the footprint (at least %d needed)",
                               a.ground.points, p.min_disc_points));
+    return;
+  }
+  const double coverage = disc_coverage(in.grid, cell, a.footprint_radius_m, a.ground.points);
+  if (!p.room_on_acceptable_cells && coverage < p.min_disc_coverage) {
+    a.failures.push_back(
+        text("stereo saw %.0f%% of the ground under the footprint (at least %.0f%% needed)",
+             100 * coverage, 100 * p.min_disc_coverage));
     return;
   }
   if (!a.ground.fitted) return;  // judged by room alone (SiteParams::clearance_only)

@@ -18,12 +18,14 @@ struct SiteParams {
   // simulated vehicle's sway; a gusty day needs more.
   double sway_deg = 1.0;
   // The ground the footprint's disc may cover: acceptable cells of the
-  // site's region (true), or any cell with points whose plane is within
-  // max_cell_slope_deg (false), the plane fitted over the whole disc then
-  // judging the ground. The per-cell test rejects much flat ground on
-  // stereo's structured noise (issue 11), which leaves no room at all.
+  // site's region (true), or (false) any ground but steep cells (over
+  // max_cell_slope_deg) and drop-offs, of which stereo saw at least
+  // min_disc_coverage, the plane fitted over the whole disc then judging it.
+  // The per-cell test rejects much level ground on stereo's structured
+  // noise (issue 11): required everywhere under the disc, it leaves no room.
   bool room_on_acceptable_cells = false;
   double max_cell_slope_deg = 20;
+  double min_disc_coverage = 0.9;
   // The ground under the footprint: the plane fitted to every point in the
   // footprint's disc may tilt this much, and the points may stand this far
   // off it (the step_quantile of |residual|, so that a few stereo outliers
