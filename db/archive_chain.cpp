@@ -21,7 +21,8 @@ const std::vector<RecordTable>& record_tables() {
       {"analyses", {"capture_index", "t_s", "params_json", "result_json"}},
       {"track_samples",
        {"t_s", "detected", "range_m", "offset_x_m", "offset_y_m", "north_m", "east_m", "cell_row",
-        "cell_col", "command_north_m", "command_east_m"}},
+        "cell_col", "command_north_m", "command_east_m", "heading_deg"},
+       11},
       {"telemetry",
        {"t_s", "east_m", "north_m", "altitude_m", "yaw_deg", "roll_deg", "pitch_deg", "tether_m",
         "commanded_yaw_deg", "link_ok", "robot_on_ground", "mode", "guided", "armed",
@@ -29,6 +30,14 @@ const std::vector<RecordTable>& record_tables() {
       {"frames", {"t_s", "jpeg"}},
   };
   return tables;
+}
+
+Expected<bool> has_column(SqliteConnection& db, std::string_view table, std::string_view column) {
+  // Our own table and column names: no quoting needed.
+  auto n = db.query_int("SELECT COUNT(*) FROM pragma_table_info('" + std::string(table) +
+                        "') WHERE name = '" + std::string(column) + "'");
+  if (!n) return n.error();
+  return *n > 0;
 }
 
 const RecordTable& record_table(std::string_view name) {
@@ -176,9 +185,17 @@ struct TableCursor {
   }
 };
 
-std::string select_sql(const RecordTable& table) {
+Expected<std::string> select_sql(SqliteConnection& db, const RecordTable& table) {
   std::string sql = "SELECT id, seq";
-  for (const char* c : table.columns) sql += std::string(", ") + c;
+  for (std::size_t i = 0; i < table.columns.size(); ++i) {
+    std::string column = table.columns[i];
+    if (i >= table.first_late_column) {
+      auto present = has_column(db, table.name, table.columns[i]);
+      if (!present) return present.error();
+      if (!*present) column = "NULL";
+    }
+    sql += ", " + column;
+  }
   return sql + ", hash FROM " + table.name + " WHERE mission_id = ?1 ORDER BY seq";
 }
 
@@ -189,7 +206,9 @@ Expected<ChainTip> walk_mission_chain(SqliteConnection& db, const ChainTagger& t
                                       const std::function<bool(const ChainRow&)>& each) {
   std::vector<TableCursor> cursors;
   for (const RecordTable& t : record_tables()) {
-    auto stmt = db.prepare(select_sql(t));
+    auto sql = select_sql(db, t);
+    if (!sql) return sql.error();
+    auto stmt = db.prepare(*sql);
     if (!stmt) return stmt.error();
     TableCursor c;
     c.table = &t;
@@ -208,7 +227,10 @@ Expected<ChainTip> walk_mission_chain(SqliteConnection& db, const ChainTagger& t
     sqlite3_stmt* raw = next->stmt.raw();
     const int ncols = static_cast<int>(next->table->columns.size());
     LinkEncoder e = record_link(next->table->name, tip.tag, mission_id, next->seq);
-    for (int i = 0; i < ncols; ++i) e.add_column(raw, 2 + i);
+    for (int i = 0; i < ncols; ++i)
+      if (std::size_t(i) < next->table->first_late_column ||
+          sqlite3_column_type(raw, 2 + i) != SQLITE_NULL)
+        e.add_column(raw, 2 + i);
     ChainRow row;
     row.table = next->table->name;
     row.id = next->stmt.column_int64(0);

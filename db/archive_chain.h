@@ -31,9 +31,16 @@ namespace nadir {
 struct RecordTable {
   const char* name;
   std::vector<const char*> columns;
+  // Columns from this index on were added by a later schema (track_samples'
+  // heading_deg, schema 4): a row's link holds them only when they are not
+  // NULL, so rows written before them verify as they were written, and a
+  // file without them (not yet migrated) reads them as NULL.
+  std::size_t first_late_column = SIZE_MAX;
 };
 const std::vector<RecordTable>& record_tables();
 const RecordTable& record_table(std::string_view name);
+// Whether `table` has `column` (a file of an older schema may not).
+Expected<bool> has_column(SqliteConnection& db, std::string_view table, std::string_view column);
 // "INSERT INTO name (mission_id, seq, columns..., hash) VALUES (?1, ...)".
 std::string insert_sql(const RecordTable& table);
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -231,11 +232,15 @@ Status ArchiveReader::Impl::load_analyses(std::int64_t mission_id, ArchivedMissi
 }
 
 Status ArchiveReader::Impl::load_track_samples(std::int64_t mission_id, ArchivedMission& m) {
+  // Schema 4 added the heading; older files read it as unknown.
+  const std::string sql =
+      std::string(
+          "SELECT seq, t_s, detected, range_m, offset_x_m, offset_y_m, north_m, east_m, "
+          "cell_row, cell_col, command_north_m, command_east_m, ") +
+      (schema_version >= 4 ? "heading_deg" : "NULL") +
+      " FROM track_samples WHERE mission_id = ?1 ORDER BY seq";
   return for_each_row(
-      "SELECT seq, t_s, detected, range_m, offset_x_m, offset_y_m, north_m, east_m, cell_row, "
-      "cell_col, command_north_m, command_east_m FROM track_samples WHERE mission_id = ?1 "
-      "ORDER BY seq",
-      [mission_id](SqliteStatement& s) { s.bind(1, mission_id); },
+      sql.c_str(), [mission_id](SqliteStatement& s) { s.bind(1, mission_id); },
       [&](const SqliteStatement& s) {
         TrackSampleRecord t;
         m.track_sample_seqs.push_back(static_cast<std::uint64_t>(s.column_int64(0)));
@@ -250,6 +255,8 @@ Status ArchiveReader::Impl::load_track_samples(std::int64_t mission_id, Archived
         t.cell_col = static_cast<int>(s.column_int64(9));
         t.command_north_m = s.column_double(10);
         t.command_east_m = s.column_double(11);
+        t.heading_deg =
+            s.column_is_null(12) ? std::numeric_limits<double>::quiet_NaN() : s.column_double(12);
         m.track_samples.push_back(std::move(t));
       });
 }

@@ -252,6 +252,12 @@ Status migrate_v2_to_v3(SqliteConnection& db, const ChainTagger& tagger) {
   return db.exec("PRAGMA user_version = 3");
 }
 
+// v3 -> v4: the robot's heading in every tracking sample (unknown before).
+Status migrate_v3_to_v4(SqliteConnection& db) {
+  if (auto st = db.exec("ALTER TABLE track_samples ADD COLUMN heading_deg REAL"); !st) return st;
+  return db.exec("PRAGMA user_version = 4");
+}
+
 }  // namespace
 
 Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()>& configure,
@@ -277,6 +283,8 @@ Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()
         return Error{st.error().message + " (creating the schema)"};
       if (auto st = migrate_v2_to_v3(db, tagger); !st)
         return Error{st.error().message + " (creating the schema)"};
+      if (auto st = migrate_v3_to_v4(db); !st)
+        return Error{st.error().message + " (creating the schema)"};
     }
     if (auto st = tx.commit(); !st) return st;
     id = identify(db);
@@ -295,6 +303,7 @@ Status prepare_archive_schema(SqliteConnection& db, const std::function<Status()
         Error{db.path() + ": no migration from schema version " + std::to_string(version)};
     if (version == 1) step = migrate_v1_to_v2(db);
     if (version == 2) step = migrate_v2_to_v3(db, tagger);
+    if (version == 3) step = migrate_v3_to_v4(db);
     if (!step)
       return Error{step.error().message + " (migrating schema version " + std::to_string(version) +
                    " to " + std::to_string(version + 1) + ")"};

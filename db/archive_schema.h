@@ -25,7 +25,10 @@ namespace nadir {
 //      chain_length, the archive_chain table; optionally keyed).
 //      Version 2 files are read as they are (their events are read by
 //      mission/legacy_events.h); they are migrated when opened for recording.
-inline constexpr int kArchiveSchemaVersion = 3;
+//   4  track_samples.heading_deg (the robot's heading from the tag; NULL in
+//      rows recorded before, which keep their hashes: RecordTable::
+//      first_late_column)
+inline constexpr int kArchiveSchemaVersion = 4;
 // The oldest version a reader still reads.
 inline constexpr int kOldestReadableSchemaVersion = 2;
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -73,6 +74,13 @@ class RowBinder {
   RowBinder& operator<<(double v) {
     stmt_.bind(next_++, v);
     link_.add(v);
+    return *this;
+  }
+  // A column added by a later schema (RecordTable::first_late_column): NaN
+  // is stored as NULL and left out of the link.
+  RowBinder& late(double v) {
+    stmt_.bind(next_++, v);
+    if (!std::isnan(v)) link_.add(v);
     return *this;
   }
   RowBinder& operator<<(const std::string& v) {

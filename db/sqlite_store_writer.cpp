@@ -123,6 +123,7 @@ Status SqliteMissionStore::Impl::write(RowBinder& b, const AnalysisRecord& r) {
 Status SqliteMissionStore::Impl::write(RowBinder& b, const TrackSampleRecord& r) {
   b << r.t_s << r.detected << r.range_m << r.offset_x_m << r.offset_y_m << r.north_m << r.east_m
     << r.cell_row << r.cell_col << r.command_north_m << r.command_east_m;
+  b.late(r.heading_deg);
   return Ok{};
 }
 

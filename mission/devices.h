@@ -5,6 +5,7 @@
 // plug into the same interfaces.
 #pragma once
 
+#include <limits>
 #include <opencv2/core.hpp>
 
 #include "engine/cloud/point_cloud.h"
@@ -37,6 +38,9 @@ struct TrackObservation {
   double range_m = 0;                     // camera to tag
   double offset_x_m = 0, offset_y_m = 0;  // camera frame (x right, y down)
   double north_m = 0, east_m = 0;         // level, north-aligned, from the UAV
+  // Compass bearing of the robot's forward axis (the tag's top edge faces
+  // it); NaN when the tag was not seen.
+  double heading_deg = std::numeric_limits<double>::quiet_NaN();
   double latency_ms = 0;
   // The centering correction for the UAV (deadband, low-pass, rate limit).
   double command_north_m = 0, command_east_m = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,10 @@ struct TrackSampleRecord {
   double north_m = 0, east_m = 0;                  // level, north-aligned frame
   int cell_row = -1, cell_col = -1;                // robot's terrain cell, -1 = unknown
   double command_north_m = 0, command_east_m = 0;  // centering command
+  // Compass bearing of the robot's forward axis, from the tag's orientation
+  // in the frame (the tag's top edge faces the robot's front); NaN when
+  // unknown (not seen, or recorded before schema 4).
+  double heading_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace nadir

@@ -27,6 +27,7 @@ void Mission::record_track_sample(const TrackObservation& obs) {
         locate_robot_cell(*model_.site_capture(), vehicle_.pose, obs.north_m, obs.east_m);
     s.cell_row = cell.row;
     s.cell_col = cell.col;
+    s.heading_deg = obs.heading_deg;
   }
   record("", ev::TrackSample{s, obs.frame_bgr});
   if (obs.detected) {

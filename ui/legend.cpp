@@ -5,6 +5,7 @@
 
 #include "engine/analysis/site_overlay.h"
 #include "ui/cell_colors.h"
+#include "ui/robot_direction.h"
 #include "ui/style.h"
 
 namespace nadir::ui {
@@ -79,7 +80,8 @@ std::span<const LegendItem> overlay_legend() {
       {IM_COL32(255, 255, 255, 255), "site", Swatch::Outline},
       {im_color(kRobotCell), "robot"},
       {IM_COL32(120, 200, 255, 255), "its path", Swatch::Line},
-      {IM_COL32(255, 255, 255, 255), "its course", Swatch::Line},
+      {kHeadingColor, "its heading (tag)", Swatch::Line},
+      {kCourseColor, "its course (no heading)", Swatch::Line},
       {im_color(kInvalidCell), "no data"},
   };
   return items;

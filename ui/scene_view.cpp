@@ -12,6 +12,7 @@
 #include "ui/cable_marker.h"
 #include "ui/cell_info.h"
 #include "ui/legend.h"
+#include "ui/robot_direction.h"
 #include "ui/style.h"
 #include "ui/track_view_model.h"
 
@@ -55,7 +56,7 @@ int site_cell_index(const MissionModel& m, const CaptureOutcome& c) {
   return m.site.row * g.cols + m.site.col;
 }
 
-// The robot's cell (blue), the path it drove and its course over the ground.
+// The robot's cell (blue), the path it drove and where it points.
 template <class ToScreen>
 void draw_robot(ImDrawList* draw, const MissionModel& m, const PlaneGrid& g, ToScreen to_screen) {
   auto centre = [&](const GridCell& c) {
@@ -71,14 +72,10 @@ void draw_robot(ImDrawList* draw, const MissionModel& m, const PlaneGrid& g, ToS
   const CellPlane& cell = g.cells[std::size_t(robot)];
   draw->AddRectFilled(to_screen(cell.col0, cell.row0), to_screen(cell.col1, cell.row1),
                       im_color(kRobotCell, 200));
-  if (const auto course = course_on_grid_deg(path); course && !path.empty()) {
-    const ImVec2 from = centre(path.back());
+  if (!path.empty()) {
     const ImVec2 corner = to_screen(cell.col1, cell.row1), origin = to_screen(cell.col0, cell.row0);
-    const float len = 2.5f * std::max(corner.x - origin.x, 8.0f);
-    const float rad = float(*course * M_PI / 180);
-    const ImVec2 tip{from.x + std::sin(rad) * len, from.y - std::cos(rad) * len};
-    draw->AddLine(from, tip, IM_COL32(255, 255, 255, 255), 3);
-    draw->AddCircleFilled(tip, 4, IM_COL32(255, 255, 255, 255));
+    draw_robot_direction(draw, m, path, centre(path.back()),
+                         2.5f * std::max(corner.x - origin.x, 8.0f));
   }
 }
 

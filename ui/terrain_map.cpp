@@ -1,12 +1,14 @@
 // The tracking panel's terrain map: the site's grid coloured by
 // traversability, the site, the robot's cell, the path it drove and its
-// course over the ground (from its last cells: the marker gives no heading).
+// heading from the tag (or, in archives without one, its course over the
+// ground from its last cells).
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "ui/cell_colors.h"
+#include "ui/robot_direction.h"
 #include "ui/style.h"
 #include "ui/track_view_model.h"
 #include "ui/tracking_panel.h"
@@ -47,13 +49,8 @@ void TrackingPanel::draw_terrain_map(const MissionModel& m, float width, float h
     const ImVec2 a{p.x + float(m.site.col) * cell, p.y + float(m.site.row) * cell};
     draw->AddRect(a, {a.x + cell, a.y + cell}, IM_COL32(255, 255, 255, 255), 0, 0, 2);
   }
-  if (const auto course = course_on_grid_deg(path); course && fix && !path.empty()) {
-    const float rad = float(*course * M_PI / 180), len = std::max(3 * cell, 14.0f);
-    const ImVec2 from = centre(path.back());
-    const ImVec2 tip{from.x + std::sin(rad) * len, from.y - std::cos(rad) * len};
-    draw->AddLine(from, tip, IM_COL32(255, 255, 255, 255), 2);
-    draw->AddCircleFilled(tip, 3, IM_COL32(255, 255, 255, 255));
-  }
+  if (fix && !path.empty())
+    draw_robot_direction(draw, m, path, centre(path.back()), std::max(3 * cell, 14.0f));
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
   ImGui::TextColored(kDimText, "colours as the scene's legend");
   ImGui::PopTextWrapPos();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/common/angles.h"
 #include "ui/alarm_strip_model.h"
 
 namespace nadir::ui {
@@ -104,6 +105,12 @@ std::optional<double> course_on_grid_deg(const std::vector<GridCell>& path, int 
   double deg = std::atan2(right, up) * 180 / M_PI;
   if (deg < 0) deg += 360;
   return deg;
+}
+
+std::optional<double> heading_on_grid_deg(const MissionModel& m) {
+  const CaptureOutcome* c = m.site_capture();
+  if (!m.last_fix || !c || !std::isfinite(m.last_fix->heading_deg)) return std::nullopt;
+  return wrap_heading_deg(m.last_fix->heading_deg - c->capture.pose.yaw_deg);
 }
 
 }  // namespace nadir::ui

@@ -52,4 +52,9 @@ std::vector<GridCell> robot_path(const std::vector<TrackSampleRecord>& track);
 // nullopt while it has not moved.
 std::optional<double> course_on_grid_deg(const std::vector<GridCell>& path, int cells = 4);
 
+// The robot's heading (from its tag) in the same grid terms: the last fix's
+// compass heading less the yaw of the capture the grid belongs to; nullopt
+// without a fix or a heading (archives before schema 4).
+std::optional<double> heading_on_grid_deg(const MissionModel& m);
+
 }  // namespace nadir::ui

@@ -22,7 +22,27 @@ void outline_tag(cv::Mat& frame, const TrackResult& r) {
   cv::polylines(frame, outline, true, colour, 2, cv::LINE_AA);
 }
 
+// The heading as an arrow from the tag's centre beyond its top edge.
+void draw_heading(cv::Mat& frame, const TrackResult& r) {
+  if (frame.empty() || !r.seen()) return;
+  const cv::Point2d top = 0.5 * (r.corners_px[2] + r.corners_px[3]);
+  const cv::Point2d tip = r.center_px + 1.6 * (top - r.center_px);
+  const auto px = [](cv::Point2d p) {
+    return cv::Point(int(std::lround(p.x - 0.5)), int(std::lround(p.y - 0.5)));
+  };
+  cv::arrowedLine(frame, px(r.center_px), px(tip), cv::Scalar(0, 210, 255), 3, cv::LINE_AA, 0,
+                  0.25);
+}
+
 }  // namespace
+
+double tag_heading_deg(const TagCorners& c, double vehicle_yaw_deg) {
+  const cv::Point2d up = 0.5 * (c[2] + c[3]) - 0.5 * (c[0] + c[1]);
+  // Image x = right wing, image -y = nose.
+  const double relative_deg = std::atan2(up.x, -up.y) * 180 / M_PI;
+  const double h = std::fmod(vehicle_yaw_deg + relative_deg, 360.0);
+  return h < 0 ? h + 360 : h;
+}
 
 TrackObservation observation_from_track(const TrackResult& result,
                                         const CameraIntrinsics& intrinsics, double tag_size_m,
@@ -51,6 +71,7 @@ TrackObservation observation_from_track(const TrackResult& result,
       obs.offset_y_m = position[1];
       obs.north_m = level.north_m;
       obs.east_m = level.east_m;
+      obs.heading_deg = tag_heading_deg(result.corners_px, attitude.yaw_deg);
     }
   }
   const CenteringCommand cmd = obs.detected ? centering.update(obs.north_m, obs.east_m, time_s)
@@ -58,6 +79,7 @@ TrackObservation observation_from_track(const TrackResult& result,
   obs.command_north_m = cmd.north_m;
   obs.command_east_m = cmd.east_m;
   outline_tag(frame_bgr, result);
+  draw_heading(frame_bgr, result);
   obs.frame_bgr = std::move(frame_bgr);
   return obs;
 }

@@ -15,6 +15,13 @@
 
 namespace nadir {
 
+// Compass bearing (degrees, [0, 360)) of the robot's forward axis from the
+// tag's corners: the direction from its bottom edge to its top edge in the
+// image (image up = the vehicle's nose, right = its right wing), turned by
+// the vehicle's yaw. Perspective and tilt are neglected: the camera looks
+// straight down at a tag lying nearly flat.
+double tag_heading_deg(const TagCorners& corners_px, double vehicle_yaw_deg);
+
 TrackObservation observation_from_track(const TrackResult& result,
                                         const CameraIntrinsics& intrinsics, double tag_size_m,
                                         const VehicleAttitude& attitude,

@@ -149,6 +149,7 @@ inline TrackSampleRecord sample_track(double t_s) {
   s.cell_col = -1;
   s.command_north_m = 0.05;
   s.command_east_m = -0.05;
+  if (s.detected) s.heading_deg = 30 + t_s;  // unknown (NaN) without the tag
   return s;
 }
 

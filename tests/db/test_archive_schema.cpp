@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "db/archive_reader.h"
+#include "db/archive_schema.h"
 #include "db/sqlite_connection.h"
 #include "db/sqlite_mission_store.h"
 #include "tests/db/db_test_support.h"
@@ -24,7 +25,7 @@ TEST(ArchiveSchema, NewArchiveHasCurrentVersionWalAndForeignKeys) {
     auto store = SqliteMissionStore::open(path);
     ASSERT_TRUE(store.ok()) << store.error().message;
     RawDb raw(path);
-    EXPECT_EQ(raw.integer("PRAGMA user_version"), 3);
+    EXPECT_EQ(raw.integer("PRAGMA user_version"), kArchiveSchemaVersion);
     EXPECT_EQ(raw.integer("PRAGMA application_id"), 0x4E414452);
     EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");
     for (const char* table : {"missions", "events", "captures", "analyses", "track_samples"})
@@ -133,7 +134,7 @@ TEST(ArchiveSchema, MigratesARealVersion1File) {
     ASSERT_TRUE((*store)->flush().ok());
   }
   RawDb raw(path);
-  EXPECT_EQ(raw.integer("PRAGMA user_version"), 3);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), kArchiveSchemaVersion);
   EXPECT_EQ(raw.integer("SELECT COUNT(*) FROM events WHERE length(hash) = 64"), 6);
 
   auto reader = ArchiveReader::open(path);
@@ -243,17 +244,17 @@ TEST(ArchiveSchema, RefusesMissingCorruptForeignAndNewerFiles) {
   { ASSERT_TRUE(SqliteMissionStore::open(newer).ok()); }
   {
     RawDb raw(newer);
-    ASSERT_EQ(raw.exec("PRAGMA user_version = 4"), "");
+    ASSERT_EQ(raw.exec("PRAGMA user_version = 5"), "");
   }
   auto newer_store = SqliteMissionStore::open(newer);
   ASSERT_FALSE(newer_store.ok());
-  EXPECT_TRUE(contains(newer_store.error().message, "schema version 4 is newer than this build"))
+  EXPECT_TRUE(contains(newer_store.error().message, "schema version 5 is newer than this build"))
       << newer_store.error().message;
   auto newer_reader = ArchiveReader::open(newer);
   ASSERT_FALSE(newer_reader.ok());
-  EXPECT_TRUE(contains(newer_reader.error().message, "version 4 is newer"));
+  EXPECT_TRUE(contains(newer_reader.error().message, "version 5 is newer"));
   RawDb raw(newer);
-  EXPECT_EQ(raw.integer("PRAGMA user_version"), 4);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), 5);
 }
 
 TEST(ArchiveSchema, ReaderNeverWrites) {

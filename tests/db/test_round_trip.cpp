@@ -2,6 +2,7 @@
 // for byte, doubles bit for bit), in order, with the mission's summary.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "db/archive_reader.h"
@@ -129,6 +130,10 @@ TEST(ArchiveRoundTrip, EveryRecordTypeComesBackExactly) {
     EXPECT_EQ(got.cell_col, want.cell_col);
     EXPECT_EQ(got.command_north_m, want.command_north_m);
     EXPECT_EQ(got.command_east_m, want.command_east_m);
+    if (std::isnan(want.heading_deg))
+      EXPECT_TRUE(std::isnan(got.heading_deg));
+    else
+      EXPECT_EQ(got.heading_deg, want.heading_deg);
   }
 
   auto light = reader->load_mission(id, /*with_blobs=*/false);

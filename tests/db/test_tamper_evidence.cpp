@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "db/archive_chain.h"
 #include "db/archive_reader.h"
@@ -102,6 +103,14 @@ TEST(TamperEvidence, AnEditToAnyRecordRowNamesTheMissionAndRow) {
        "SELECT id FROM analyses WHERE mission_id = 2"},
       {"track sample", "track_samples", "UPDATE track_samples SET range_m = 1.0 WHERE id = ",
        "SELECT id FROM track_samples WHERE mission_id = 2 LIMIT 1 OFFSET 1"},
+      {"track heading", "track_samples", "UPDATE track_samples SET heading_deg = 99 WHERE id = ",
+       "SELECT id FROM track_samples WHERE mission_id = 2 AND heading_deg IS NOT NULL LIMIT 1"},
+      {"track heading added", "track_samples",
+       "UPDATE track_samples SET heading_deg = 5 WHERE id = ",
+       "SELECT id FROM track_samples WHERE mission_id = 2 AND heading_deg IS NULL LIMIT 1"},
+      {"track heading removed", "track_samples",
+       "UPDATE track_samples SET heading_deg = NULL WHERE id = ",
+       "SELECT id FROM track_samples WHERE mission_id = 2 AND heading_deg IS NOT NULL LIMIT 1"},
       {"telemetry", "telemetry", "UPDATE telemetry SET altitude_m = 30 WHERE id = ",
        "SELECT id FROM telemetry WHERE mission_id = 2 LIMIT 1"},
       {"capture pose", "captures", "UPDATE captures SET yaw_deg = 0 WHERE id = ",
@@ -319,6 +328,49 @@ TEST(TamperEvidence, PageDamageIsReportedByIntegrityCheck) {
   const ChainReport r = verify(path);
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(contains(r.first_break->problem, "integrity_check")) << r.first_break->problem;
+}
+
+// Schema 4 added track_samples.heading_deg. A schema 3 file (no such
+// column, rows hashed without it) verifies as it is, and again once a
+// recorder has migrated it; rows recorded after carry their heading.
+TEST(TamperEvidence, ASchemaThreeFileVerifiesBeforeAndAfterTheHeadingColumn) {
+  TempDir dir;
+  const std::string path = dir.file("v3.db");
+  {
+    auto store = SqliteMissionStore::open(path);
+    ASSERT_TRUE(store.ok());
+    auto id = (*store)->begin_mission(test::sample_info("before schema 4"));
+    ASSERT_TRUE(id.ok());
+    for (int i = 0; i < 3; ++i) {
+      TrackSampleRecord s = test::sample_track(i + 0.5);
+      s.heading_deg = std::numeric_limits<double>::quiet_NaN();  // schema 3 had none
+      (*store)->record_track_sample(*id, s);
+    }
+    ASSERT_TRUE((*store)->end_mission(*id, "completed", "2026-12-13T03:00:00Z").ok());
+  }
+  {
+    RawDb raw(path);
+    ASSERT_EQ(raw.exec("ALTER TABLE track_samples DROP COLUMN heading_deg"), "");
+    ASSERT_EQ(raw.exec("PRAGMA user_version = 3"), "");
+  }
+  EXPECT_TRUE(verify(path).ok()) << "read as schema 3";
+  {
+    auto store = SqliteMissionStore::open(path);  // migrates to schema 4
+    ASSERT_TRUE(store.ok()) << store.error().message;
+    auto id = (*store)->begin_mission(test::sample_info("after"));
+    ASSERT_TRUE(id.ok());
+    TrackSampleRecord s = test::sample_track(0.1);
+    s.heading_deg = 123.5;
+    (*store)->record_track_sample(*id, s);
+    ASSERT_TRUE((*store)->flush().ok());
+  }
+  const ChainReport r = verify(path);
+  EXPECT_TRUE(r.ok()) << r.first_break->problem;
+  EXPECT_EQ(r.missions_checked, 2);
+  RawDb raw(path);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), 4);
+  EXPECT_EQ(raw.integer("SELECT COUNT(*) FROM track_samples WHERE heading_deg IS NULL"), 3);
+  EXPECT_EQ(raw.text("SELECT heading_deg FROM track_samples WHERE mission_id = 2"), "123.5");
 }
 
 }  // namespace

@@ -174,6 +174,14 @@ while :; do
 done
 screenshot track
 log "drive (Up held 1 s): tracked cell ($row0, $col0) -> ($row1, $col1)"
+# The robot's heading from its tag: an arrow on the camera frame and on the
+# terrain map, and a heading in the archive's samples.
+read -r heading_px < <(REGION=$TRACKING shot track-heading heading)
+((heading_px >= 40)) || fail "no heading arrow in the tracking panel ($heading_px px)"
+headings=$(sql "SELECT COUNT(*) FROM track_samples WHERE mission_id = $MISSION AND detected = 1
+  AND heading_deg IS NOT NULL")
+((headings > 0)) || fail "no tracking sample has a heading"
+log "heading: $heading_px arrow px in the tracking panel, $headings samples with one"
 sql "SELECT * FROM track_samples WHERE mission_id = $MISSION ORDER BY seq" >"$ART/track_samples.txt"
 
 # --- 6. Enter at Track does not finish; Ctrl+Q asks, Esc stays; the hold finishes ---

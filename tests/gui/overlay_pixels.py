@@ -12,6 +12,9 @@
 #     The robot's marker in the topmost image of the rectangle (the tracking
 #     panel's nadir camera frame): prints "X Y N", the centroid of its N white
 #     pixels, or "0 0 0" when there is no image or no marker in it.
+#   overlay_pixels.py heading W H X0 X1 Y0 Y1
+#     Pixels of the robot's heading arrows (ui/robot_direction.h and the
+#     nadir frame's arrow, both (255, 210, 0)) in the rectangle: prints "N".
 #   overlay_pixels.py green W H X0 X1 Y0 Y1
 #     Where the console's green text is (the mission list's "completed"):
 #     prints "X Y N", the centroid of N such pixels, or "0 0 0".
@@ -46,8 +49,23 @@ def main():
         tag(px, W, x0, x1, y0, y1)
     elif mode == "green":
         green(px, W, x0, x1, y0, y1)
+    elif mode == "heading":
+        heading(px, W, x0, x1, y0, y1)
     else:
         sys.exit("overlay_pixels.py: unknown mode " + mode)
+
+
+def heading(px, W, x0, x1, y0, y1):
+    # (255, 210, 0) with room for anti-aliasing and the camera frame's JPEG-free
+    # scaling; the wood, the ground and the amber captions (230+, 150-, ...) differ.
+    n = 0
+    for y in range(y0, y1):
+        base = y * W * 3
+        for x in range(x0, x1):
+            i = base + x * 3
+            if px[i] >= 230 and 185 <= px[i + 1] <= 230 and px[i + 2] <= 50:
+                n += 1
+    print(n)
 
 
 def count(px, W, x0, x1, y0, y1):

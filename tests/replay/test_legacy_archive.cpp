@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "db/archive_reader.h"
+#include "db/archive_schema.h"
 #include "db/mission_loader.h"
 #include "db/sqlite_mission_store.h"
 #include "replay/replay_timeline.h"
@@ -86,7 +87,7 @@ TEST(LegacyArchive, MigratedBySchemaThreeItReplaysTheSame) {
     ASSERT_TRUE(store.ok()) << store.error().message;
   }
   test::RawDb raw(path);
-  EXPECT_EQ(raw.integer("PRAGMA user_version"), 3);
+  EXPECT_EQ(raw.integer("PRAGMA user_version"), kArchiveSchemaVersion);
   EXPECT_EQ(raw.text("SELECT reference_camera_right_m FROM captures LIMIT 1"), "-0.12");
   const ReplayTimeline after(load(path));
   expect_the_recorded_mission(after);
