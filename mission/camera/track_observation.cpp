@@ -2,6 +2,7 @@
 // method as the fallback.
 #include "mission/camera/track_observation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -30,8 +31,13 @@ void draw_heading(cv::Mat& frame, const TrackResult& r) {
   const auto px = [](cv::Point2d p) {
     return cv::Point(int(std::lround(p.x - 0.5)), int(std::lround(p.y - 0.5)));
   };
-  cv::arrowedLine(frame, px(r.center_px), px(tip), cv::Scalar(0, 210, 255), 3, cv::LINE_AA, 0,
-                  0.25);
+  // Outlined, so it reads on the tag's white as on the ground, and as thick
+  // as the frame is wide: the console shows it scaled down to a third.
+  const int width = std::max(3, frame.cols / 160);
+  cv::arrowedLine(frame, px(r.center_px), px(tip), cv::Scalar(0, 0, 0), width + 4, cv::LINE_AA, 0,
+                  0.3);
+  cv::arrowedLine(frame, px(r.center_px), px(tip), cv::Scalar(0, 210, 255), width, cv::LINE_AA, 0,
+                  0.3);
 }
 
 }  // namespace
