@@ -109,9 +109,9 @@ bool room_cell(const SiteInputs& in, int r, int c, int region) {
   const std::size_t i = in_grid ? std::size_t(r * in.grid.cols + c) : 0;
   if (in.params.room_on_acceptable_cells)
     return in_grid && in.traversability.region_of_cell[i] == region;
-  if (!in_grid) return true;
+  if (!in_grid) return false;  // beyond the image edge: never seen
   const CellPlane& cell = in.grid.cells[i];
-  return !cell.valid || cell.slope_deg <= in.params.max_cell_slope_deg;
+  return cell.valid && cell.slope_deg <= in.params.max_cell_slope_deg;
 }
 
 // Obstacles as ground segments: the border of the ground the footprint may
@@ -284,6 +284,7 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
   constexpr double kTieM = 1e-6;
   const CellPointIndex index(in.cloud, in.grid);
   std::optional<SiteAssessment> best_refused;
+  int unseen = 0, tilted = 0, stepped = 0;  // why the ground was refused
   for (std::size_t first = 0; first < roomy.size();) {
     std::size_t last = first + 1;
     while (last < roomy.size() &&
@@ -304,12 +305,17 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
         return site;
       }
       if (!best_refused) best_refused = a;
+      const std::string& why = a.failures.front();
+      unseen += why.find("saw") != std::string::npos || why.find("points") != std::string::npos;
+      tilted += why.find("tilts") != std::string::npos;
+      stepped += why.find("off level") != std::string::npos;
     }
     first = last;
   }
   site.reason = text("%zu places in the largest traversable region fit the robot, but not the "
-                     "ground under them; with the most room: ",
-                     roomy.size()) +
+                     "ground under them (%d too little seen, %d tilted, %d not level); with the "
+                     "most room: ",
+                     roomy.size(), unseen, tilted, stepped) +
                 best_refused->failures.front();
   return site;
 }
