@@ -17,8 +17,8 @@
 
 #include "app/cli/analysis_io.h"
 #include "app/cli/command_registry.h"
+#include "app/cli/mission_summary.h"
 #include "engine/experiments/site_truth.h"
-#include "mission/alarm_keys.h"
 #include "mission/auto_operator.h"
 #include "mission/cross_view_site.h"
 #include "mission/memory_store.h"
@@ -101,12 +101,7 @@ struct SiteRow {
 std::string outcome_of(const MissionModel& m) {
   if (m.state == MissionState::Track) return "completed";
   if (!is_terminal(m.state)) return "timeout";
-  // As mission --json: the scripted operator aborts at Choose site when no
-  // cell is safe.
-  if (m.outcome == "aborted" && m.site.row < 0 &&
-      m.alarms.active_with_key(alarm_key::kNoSite) != nullptr)
-    return "no_safe_site";
-  return m.outcome;
+  return summary_outcome(m);  // as mission --json
 }
 
 double median_z_m(const PointCloud& cloud) {

@@ -9,6 +9,14 @@
 
 namespace nadir::cli {
 
+// The scripted operator aborts at Choose site when no cell is safe: named
+// as such, so an experiment tells it from other aborts.
+std::string summary_outcome(const MissionModel& m) {
+  const bool no_safe_site = m.outcome == "aborted" && m.site.row < 0 &&
+                            m.alarms.active_with_key(alarm_key::kNoSite) != nullptr;
+  return no_safe_site ? "no_safe_site" : m.outcome;
+}
+
 nlohmann::json summary_json(const Mission& mission, const std::string& archive) {
   const MissionModel& m = mission.model();
   nlohmann::json cables = nlohmann::json::array();
@@ -32,10 +40,6 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
     range_sum += s.range_m;
     max_offset = std::max(max_offset, std::hypot(s.north_m, s.east_m));
   }
-  // The scripted operator aborts at Choose site when no cell is safe: named
-  // as such, so an experiment tells it from other aborts.
-  const bool no_safe_site = m.outcome == "aborted" && m.site.row < 0 &&
-                            m.alarms.active_with_key(alarm_key::kNoSite) != nullptr;
   nlohmann::json site = nullptr;
   if (m.site.row >= 0) {
     site = {{"row", m.site.row},
@@ -47,7 +51,7 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
       site["world_m"] = {p.east_m, p.north_m};  // x east, y north
     }
   }
-  return {{"outcome", no_safe_site ? std::string("no_safe_site") : m.outcome},
+  return {{"outcome", summary_outcome(m)},
           {"mission_id", mission.mission_id()},
           {"archive", archive},
           {"duration_s", m.t_s},

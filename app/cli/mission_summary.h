@@ -10,6 +10,10 @@
 
 namespace nadir::cli {
 
+// The model's outcome, or "no_safe_site" when the scripted operator aborted
+// at Choose site because no site was proposed.
+std::string summary_outcome(const MissionModel& m);
+
 nlohmann::json summary_json(const Mission& mission, const std::string& archive);
 void print_summary(const nlohmann::json& summary);
 
