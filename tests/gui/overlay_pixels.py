@@ -115,9 +115,15 @@ def cell(px, W, x0, x1, y0, y1, img_w, img_h, rows, cols, row, col):
         base = y * W * 3
         n = sum(0 if background(px, base + x * 3) else 1 for x in range(x0 + left, x0 + right, 2))
         row_fill.append(n / max(1, len(range(x0 + left, x0 + right, 2))) > 0.9)
-    top, bottom = span(row_fill)
-    w, h = right - left, bottom - top
-    if w < 50 or h < 50 or abs(w / h - img_w / img_h) > 0.03 * img_w / img_h:
+    # The image's top is where its first tall run of rows begins; its height
+    # follows from its width. Captions drawn on it (a dark box across part of
+    # its width) split the run, so the run's end is not its bottom.
+    w = right - left
+    h = round(w * img_h / img_w)
+    tall = [r for r in runs(row_fill) if r[1] - r[0] >= 40]
+    top = tall[0][0] if tall else 0
+    filled = sum(row_fill[top:top + h]) if tall else 0
+    if w < 50 or not tall or top + h > len(row_fill) or filled < 0.8 * h:
         print(0, 0, 0, 0, 0, 0)
         return
     # Cell (row, col) spans pixels [k * size / parts, (k + 1) * size / parts).
