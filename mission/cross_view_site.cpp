@@ -23,15 +23,12 @@ GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutco
 std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison) {
-  std::vector<GroundPoint> hazards =
-      cable_hazards(second.capture.cloud, second.analysis.grid, second.analysis.cables.cables);
-  std::vector<Cable> first_only;
+  std::vector<GroundPoint> hazards = cable_hazards(second.analysis.cable_grounds);
   for (const HiddenCable& h : comparison.hidden)
     if (h.view == 1 && h.cable_index >= 0 &&
-        std::size_t(h.cable_index) < first.analysis.cables.cables.size())
-      first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
-  for (const GroundPoint& p : cable_hazards(first.capture.cloud, first.analysis.grid, first_only))
-    hazards.push_back(transfer_ground_point(first, second, p));
+        std::size_t(h.cable_index) < first.analysis.cable_grounds.size())
+      for (const GroundPoint& p : first.analysis.cable_grounds[std::size_t(h.cable_index)].below_m)
+        hazards.push_back(transfer_ground_point(first, second, p));
   return hazards;
 }
 

@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-#include "engine/analysis/cable_ground.h"
 #include "mission/cross_view_site.h"
 
 namespace nadir::ui {
@@ -27,12 +26,12 @@ struct Pixel {
 // on it, the one nearest the point below the camera is used. None when no
 // such point lies in `to`'s grid.
 std::optional<Pixel> cable_pixel_in(const CaptureOutcome& from, const CaptureOutcome& to,
-                                    const Cable& cable, double expected_orientation_deg) {
+                                    const CableGround& cable, double expected_orientation_deg) {
   const double a = expected_orientation_deg * std::numbers::pi / 180;
   const double nx = -std::sin(a), ny = std::cos(a);  // normal of the expected direction
   std::vector<GroundPoint> points;
   std::vector<double> offsets;
-  for (const GroundPoint& g : cable_hazards(from.capture.cloud, from.analysis.grid, {cable})) {
+  for (const GroundPoint& g : cable.below_m) {
     points.push_back(transfer_ground_point(from, to, g));
     offsets.push_back(points.back().x_m * nx + points.back().y_m * ny);
   }
@@ -85,10 +84,10 @@ std::vector<HiddenCableMarker> hidden_cable_markers(const MissionModel& m, int v
   for (const HiddenCable& h : m.cable_views->hidden) {
     if (h.view == view) continue;  // seen here: the overlay draws the cable itself
     const CaptureOutcome& from = *m.capture(h.view);
-    const auto& cables = from.analysis.cables.cables;
+    const auto& grounds = from.analysis.cable_grounds;
     std::optional<Pixel> at;
-    if (h.cable_index >= 0 && std::size_t(h.cable_index) < cables.size())
-      at = cable_pixel_in(from, *m.capture(view), cables[std::size_t(h.cable_index)],
+    if (h.cable_index >= 0 && std::size_t(h.cable_index) < grounds.size())
+      at = cable_pixel_in(from, *m.capture(view), grounds[std::size_t(h.cable_index)],
                           h.expected_orientation_deg);
     const Pixel through = at.value_or(Pixel{width / 2.0, height / 2.0});
     markers.push_back(

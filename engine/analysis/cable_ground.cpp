@@ -92,20 +92,19 @@ CableGround locate(const PointCloud& cloud, const std::vector<int>& at, const Pl
 
 }  // namespace
 
-CableGround locate_cable(const PointCloud& cloud, const PlaneGrid& grid, const Cable& cable,
-                         double min_height_m) {
-  return locate(cloud, pixel_points(cloud), grid, cable, min_height_m);
+std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid& grid,
+                                       const std::vector<Cable>& cables, double min_height_m) {
+  std::vector<CableGround> grounds;
+  if (cables.empty()) return grounds;
+  const std::vector<int> at = pixel_points(cloud);
+  for (const Cable& cable : cables) grounds.push_back(locate(cloud, at, grid, cable, min_height_m));
+  return grounds;
 }
 
-std::vector<GroundPoint> cable_hazards(const PointCloud& cloud, const PlaneGrid& grid,
-                                       const std::vector<Cable>& cables) {
+std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds) {
   std::vector<GroundPoint> hazards;
-  if (cables.empty()) return hazards;
-  const std::vector<int> at = pixel_points(cloud);
-  for (const Cable& cable : cables) {
-    const CableGround g = locate(cloud, at, grid, cable, 0.05);
+  for (const CableGround& g : grounds)
     hazards.insert(hazards.end(), g.below_m.begin(), g.below_m.end());
-  }
   return hazards;
 }
 

@@ -26,11 +26,13 @@ struct CableGround {
 // or holes), its ray at the cable's median depth stands in (the ray's
 // ground shadow when no point of the cable stands out), so no part of a
 // cable is ever dropped from the hazards.
-CableGround locate_cable(const PointCloud& cloud, const PlaneGrid& grid, const Cable& cable,
-                         double min_height_m = 0.05);
+// One CableGround per cable, in the cables' order (analyze_cloud keeps them
+// in SiteAnalysis::cable_grounds, so no one locates a cable twice).
+std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid& grid,
+                                       const std::vector<Cable>& cables,
+                                       double min_height_m = 0.05);
 
-// Every cable's below_m points, for the site to keep its distance from.
-std::vector<GroundPoint> cable_hazards(const PointCloud& cloud, const PlaneGrid& grid,
-                                       const std::vector<Cable>& cables);
+// The below_m points of every cable, for the site to keep its distance from.
+std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds);
 
 }  // namespace nadir

@@ -52,8 +52,9 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   result.timings.traversability_ms = step.elapsed_ms();
 
   step.restart();
-  ws.hazards = cable_hazards(cloud, result.grid, result.cables.cables);
-  result.site = recommend_site(result.grid, result.traversability, ws.hazards);
+  result.cable_grounds = locate_cables(cloud, result.grid, result.cables.cables);
+  result.site =
+      recommend_site(result.grid, result.traversability, cable_hazards(result.cable_grounds));
   result.timings.site_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/analysis/analysis_params.h"
+#include "engine/analysis/cable_ground.h"
 #include "engine/cables/cable_detector.h"
 #include "engine/cloud/point_cloud.h"
 #include "engine/terrain/plane_grid.h"
@@ -40,6 +41,9 @@ struct SiteAnalysis {
   // Points of the cables themselves (cable_points.h), left out of the grid's
   // planes; 0 when no cable was detected.
   int cable_points = 0;
+  // Where each cable is over the ground (cable_ground.h), one per
+  // cables.cables entry: the site's hazards, the other view's markers.
+  std::vector<CableGround> cable_grounds;
   SiteRecommendation site;
   AnalysisTimings timings;
 };
@@ -55,8 +59,7 @@ struct AnalysisWorkspace {
   PlaneGridScratch planes;
   TraversabilityScratch traversability;
   CableScratch cables;
-  PointCloud ground;                 // the points without the cables' own
-  std::vector<GroundPoint> hazards;  // the site stage's input
+  PointCloud ground;  // the points without the cables' own
 };
 
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).

@@ -32,7 +32,8 @@ Seen see(const testing::SyntheticCable& cable) {
 TEST(CableGround, IsTheVerticalProjectionOfTheCablesOwnPoints) {
   const Seen s = see({0.30, 0, 90, 0.6, 0.016, false});
   ASSERT_FALSE(s.analysis.cables.cables.empty());
-  const CableGround g = locate_cable(s.cloud, s.analysis.grid, s.analysis.cables.cables[0]);
+  ASSERT_EQ(s.analysis.cable_grounds.size(), s.analysis.cables.cables.size());
+  const CableGround& g = s.analysis.cable_grounds[0];
   ASSERT_GT(g.elevated_points, 50);
   EXPECT_NEAR(g.height_m, 0.6, 0.03);
   std::vector<double> x;
@@ -50,10 +51,11 @@ TEST(CableGround, FallsBackToTheShadowWhereNoPointStandsOut) {
   ASSERT_FALSE(s.analysis.cables.cables.empty());
   PointCloud flat = testing::make_synthetic_cloud(testing::SyntheticScene{});
   const PlaneGrid grid = fit_plane_grid(flat, TerrainParams{});
-  const CableGround g = locate_cable(flat, grid, s.analysis.cables.cables[0]);
-  EXPECT_EQ(g.elevated_points, 0);
-  EXPECT_FALSE(g.below_m.empty());
-  EXPECT_EQ(cable_hazards(flat, grid, s.analysis.cables.cables).size(), g.below_m.size());
+  const std::vector<CableGround> g = locate_cables(flat, grid, {s.analysis.cables.cables[0]});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].elevated_points, 0);
+  EXPECT_FALSE(g[0].below_m.empty());
+  EXPECT_EQ(cable_hazards(g).size(), g[0].below_m.size());
 }
 
 // The cable's own points leave the planes: the cells it crosses are fitted

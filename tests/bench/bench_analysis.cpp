@@ -21,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/analysis/cable_ground.h"
 #include "engine/analysis/site_analysis.h"
 #include "engine/cloud/cloud_file.h"
 #include "tests/bench/thesis_analysis.h"
@@ -137,7 +136,7 @@ BENCHMARK(BM_Warm_Traversability)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 void BM_Warm_Site(benchmark::State& state) {
   const AnalysisParams params;
   const SiteAnalysis a = analyze_cloud(dense_cloud(), params);
-  const std::vector<GroundPoint> hazards = cable_hazards(dense_cloud(), a.grid, a.cables.cables);
+  const std::vector<GroundPoint> hazards = cable_hazards(a.cable_grounds);
   measure(state, "warm_site",
           [&] { benchmark::DoNotOptimize(recommend_site(a.grid, a.traversability, hazards)); });
 }
