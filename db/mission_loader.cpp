@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission/capture_codec.h"
+#include "mission/fused_capture.h"
 #include "mission/legacy_events.h"
 #include "mission/mission_config.h"
 
@@ -141,8 +142,25 @@ class Merger {
     if (auto* c = std::get_if<ev::CaptureAnalysed>(&e->what)) {
       c->outcome = capture_outcome(c->capture_index, c->capture_seq, c->analysis_seq);
       if (!c->outcome) out_.problems.push_back(e->text + ": its capture record cannot be read");
+      if (c->capture_index == 1 || c->capture_index == 2)
+        analysed_[c->capture_index - 1] = c->outcome;
     }
+    if (auto* p = std::get_if<ev::SiteProposed>(&e->what); p && p->has_fused_map)
+      p->fused_map = fused_map();
     push(std::move(*e));
+  }
+
+  // The map the site was proposed on, fused again from the captures as the
+  // live mission fused them (the loaded captures have their clouds unless
+  // the archive was read without blobs: then there is none to show).
+  std::shared_ptr<const CaptureOutcome> fused_map() {
+    if (!analysed_[0] || !analysed_[1]) return nullptr;
+    auto fused = fuse_captures(*analysed_[0], *analysed_[1], opened_.analysis);
+    const AnalysisRecord* stored = nullptr;
+    for (const AnalysisRecord& a : m_.analyses)
+      if (a.capture_index == kFusedCaptureIndex) stored = &a;
+    if (fused && stored) check_against_stored(*fused, *stored, out_.problems);
+    return fused;
   }
 
   // The capture of this index (by its sequence number when known, else the
@@ -180,6 +198,7 @@ class Merger {
   const ArchivedMission& m_;
   RecordedMission& out_;
   ev::MissionOpened opened_;
+  std::shared_ptr<const CaptureOutcome> analysed_[2];  // the latest of each index read
   LegacyEventReader legacy_;
   MissionState state_ = MissionState::Idle;
   std::map<int, std::size_t> latest_capture_;  // capture index -> its latest record

@@ -82,11 +82,32 @@ EncodedCapture encode_capture(const CaptureOutcome& o, const AnalysisParams& par
                {}};
   const std::string ply = format_ply_cloud(c.cloud, PlyEncoding::BinaryLittleEndian);
   e.capture.cloud_blob.assign(ply.begin(), ply.end());
-  nlohmann::json result = site_analysis_to_json(
-      o.analysis, c.cloud, {"capture " + std::to_string(o.capture_index), "stereo"}, params);
-  result["analysis_version"] = kAnalysisVersion;
-  e.analysis = {o.capture_index, o.t_s, analysis_params_to_json(params).dump(), result.dump()};
+  e.analysis = encode_analysis(o, params, "stereo");
   return e;
+}
+
+AnalysisRecord encode_analysis(const CaptureOutcome& o, const AnalysisParams& params,
+                               const std::string& source) {
+  const std::string name = o.capture_index == kFusedCaptureIndex
+                               ? "fused map"
+                               : "capture " + std::to_string(o.capture_index);
+  nlohmann::json result =
+      site_analysis_to_json(o.analysis, o.capture.cloud, {name, source}, params);
+  result["analysis_version"] = kAnalysisVersion;
+  return {o.capture_index, o.t_s, analysis_params_to_json(params).dump(), result.dump()};
+}
+
+void check_against_stored(const CaptureOutcome& o, const AnalysisRecord& stored,
+                          std::vector<std::string>& problems) {
+  const nlohmann::json j = nlohmann::json::parse(stored.result_json, nullptr, false);
+  const std::string what = o.capture_index == kFusedCaptureIndex
+                               ? "the fused map"
+                               : "capture " + std::to_string(o.capture_index);
+  if (j.is_discarded() || !j.is_object()) {
+    problems.push_back(what + ": its stored analysis is not JSON");
+    return;
+  }
+  compare_with_stored(o.analysis, j, what, problems);
 }
 
 Expected<std::shared_ptr<const CaptureOutcome>> decode_capture(const CaptureRecord& r,

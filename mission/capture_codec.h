@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/common/expected.h"
+#include "mission/fused_capture.h"
 #include "mission/mission_model.h"
 
 namespace nadir {
@@ -20,6 +21,17 @@ struct EncodedCapture {
 
 // Off the frame loop: PNG and PLY encoding take tens of milliseconds.
 EncodedCapture encode_capture(const CaptureOutcome& outcome, const AnalysisParams& params);
+
+// The analysis summary alone (`source`: what the cloud came from), as
+// encode_capture stores it; the fused map's is stored this way, its cloud
+// being made again from the two captures.
+AnalysisRecord encode_analysis(const CaptureOutcome& outcome, const AnalysisParams& params,
+                               const std::string& source);
+
+// A line in `problems` where the outcome's analysis and the stored summary
+// (made by this version of the analysis) disagree.
+void check_against_stored(const CaptureOutcome& outcome, const AnalysisRecord& stored,
+                          std::vector<std::string>& problems);
 
 // The outcome the operator saw, from its records. `analysis` may be null
 // (the recorder died in between): it is then analysed with `fallback`.

@@ -23,16 +23,26 @@ std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison);
 
-// Distance (m) from the centre of `second`'s cell to the nearest of those
-// points; infinity when there is none.
-double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
-                       const CableViewComparison& comparison, int row, int col);
+// The cable points the site keeps clear of, in the frame of the model's
+// site_capture(): the fused map's cables of both views, else (older
+// missions) cross_view_cable_hazards; empty before both captures.
+std::vector<GroundPoint> site_cable_hazards(const MissionModel& m);
 
-// The recommendation on `second`'s grid with `second`'s cables plus every
-// cable of `first` that the comparison found in view 1 only. Cells nearer a
-// cable than keep_from_cables_m (by nearest_cable_m, the measure the site
-// check cautions by) are not recommended: the console must not propose a
-// site and then caution against it.
+// Distance (m) from the centre of site_capture()'s cell to the nearest of
+// those points; infinity when there is none.
+double nearest_cable_m(const MissionModel& m, int row, int col);
+
+// The recommendation on `analysis`'s grid keeping clear of `hazards`. Cells
+// nearer a cable than keep_from_cables_m (by the measure the site check
+// cautions by) are not recommended: the console must not propose a site
+// and then caution against it.
+SiteRecommendation recommend_site_clear_of(const SiteAnalysis& analysis,
+                                           const std::vector<GroundPoint>& hazards,
+                                           double keep_from_cables_m);
+
+// The same on `second`'s grid with `second`'s cables plus every cable of
+// `first` that the comparison found in view 1 only (missions recorded
+// before maps were fused).
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,

@@ -12,6 +12,7 @@
 #include "engine/image/image_io.h"
 #include "mission/alarm_keys.h"
 #include "mission/capture_codec.h"
+#include "mission/fused_capture.h"
 #include "mission/mission_reducer.h"
 #include "mission/robot_cell.h"
 #include "mission/site_proposal.h"
@@ -49,6 +50,8 @@ struct Mission::CaptureWork {
   struct Result {
     std::shared_ptr<const CaptureOutcome> outcome;
     EncodedCapture records;
+    std::shared_ptr<const CaptureOutcome> fused_map;  // the second capture's, with the first
+    AnalysisRecord fused_record;
   };
   std::future<Expected<Result>> result;
 };
@@ -328,7 +331,10 @@ void Mission::start_capture(int index) {
   const VehicleState vehicle = vehicle_;
   const AnalysisParams params = model_.analysis_params;
   const double t_s = now_s();
-  auto job = [source, vehicle, params, index, t_s]() -> Expected<CaptureWork::Result> {
+  // The second capture is fused with the first on the worker too: the fused
+  // map costs about another analysis.
+  std::shared_ptr<const CaptureOutcome> first = index == 2 ? model_.captures[0] : nullptr;
+  auto job = [source, vehicle, params, index, t_s, first]() -> Expected<CaptureWork::Result> {
     auto capture = source->capture(vehicle);
     if (!capture) return capture.error();
     auto outcome = std::make_shared<CaptureOutcome>();
@@ -338,6 +344,8 @@ void Mission::start_capture(int index) {
     outcome->analysis = analyze_cloud(outcome->capture.cloud, params);
     CaptureWork::Result r;
     r.records = encode_capture(*outcome, params);
+    if (first) r.fused_map = fuse_captures(*first, *outcome, params);
+    if (r.fused_map) r.fused_record = encode_analysis(*r.fused_map, params, "views 1 and 2");
     r.outcome = std::move(outcome);
     return r;
   };
@@ -357,8 +365,10 @@ void Mission::collect_capture() {
     raise_alarm(alarm_key::kCaptureFailed, AlarmSeverity::Caution, why);
     return;
   }
+  if (index == 2) fused_map_ = result->fused_map;
   const std::uint64_t capture_seq = store_.record_capture(mission_id_, result->records.capture);
   const std::uint64_t analysis_seq = store_.record_analysis(mission_id_, result->records.analysis);
+  if (result->fused_map) store_.record_analysis(mission_id_, result->fused_record);
   const std::size_t cables = result->outcome->analysis.cables.cables.size();
   record("Capture " + std::to_string(index) + " analysed: " + std::to_string(cables) +
              " cable(s) seen",
@@ -403,9 +413,16 @@ void Mission::update_rotate() {
 }
 
 void Mission::on_captures_complete() {
+  // Fused on the capture worker; a mission resumed from its archive fuses here.
+  if (!fused_map_ || fused_map_->t_s != model_.capture(2)->t_s) {
+    fused_map_ = fuse_captures(*model_.capture(1), *model_.capture(2), model_.analysis_params);
+    if (fused_map_)
+      store_.record_analysis(mission_id_,
+                             encode_analysis(*fused_map_, model_.analysis_params, "views 1 and 2"));
+  }
   const ev::SiteProposed proposal =
       propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching,
-                   config_.min_cable_distance_m);
+                   config_.min_cable_distance_m, fused_map_);
   const SiteRecommendation& r = proposal.recommendation;
   record(r.found ? "Proposed site: cell (" + std::to_string(r.row) + ", " + std::to_string(r.col) +
                        ")" + format(", %.2f m clear", r.clearance_m)

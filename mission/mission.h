@@ -165,6 +165,8 @@ class Mission final : public MissionControl {
   RobotSearch search_{config_};
 
   std::unique_ptr<CaptureWork> capture_work_;
+  // The fused map of the latest second capture, until the site is proposed on it.
+  std::shared_ptr<const CaptureOutcome> fused_map_;
   std::unique_ptr<TrackWork> track_work_;
 };
 

@@ -252,7 +252,8 @@ json to_data(const ev::SiteProposed& e) {
   return {{"measured_rotation_deg", e.measured_rotation_deg},
           {"matches", matches},
           {"hidden", hidden},
-          {"recommendation", recommendation_json(e.recommendation)}};
+          {"recommendation", recommendation_json(e.recommendation)},
+          {"fused_map", e.has_fused_map}};
 }
 ev::SiteProposed from_data(const json& j, Tag<ev::SiteProposed>) {
   ev::SiteProposed e;
@@ -266,6 +267,7 @@ ev::SiteProposed from_data(const json& j, Tag<ev::SiteProposed>) {
                                     field<double>(h, "orientation_deg"),
                                     field<double>(h, "expected_orientation_deg")});
   e.recommendation = recommendation_from(field<json>(j, "recommendation"));
+  e.has_fused_map = field_or<bool>(j, "fused_map", false);
   return e;
 }
 

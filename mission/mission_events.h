@@ -62,6 +62,12 @@ struct SiteProposed {
   double measured_rotation_deg = 0;
   CableViewComparison cable_views;
   SiteRecommendation recommendation;
+  // The terrain map of both views the recommendation is on (fused_capture.h).
+  // Not stored: the archive marks that there was one ("fused_map": true) and
+  // its reader fuses the stored captures again. nullptr in missions recorded
+  // before maps were fused: their site was chosen on view 2's grid.
+  std::shared_ptr<const CaptureOutcome> fused_map;
+  bool has_fused_map = false;  // what the archive says
 };
 enum class ChosenBy { Recommendation, Operator };
 struct SiteChosen {

@@ -49,8 +49,11 @@ struct MissionModel {
   // Cables matched across the rotation, with the measured image rotation.
   std::optional<CableViewComparison> cable_views;
   double measured_rotation_deg = 0;
-  // The site recommendation once both views are compared: view 2's grid,
-  // clear of the cables of both views (see cross_view_site.h).
+  // Both captures in one terrain map, in view 2's frame (fused_capture.h);
+  // null before both are in, and in missions recorded before maps were fused.
+  std::shared_ptr<const CaptureOutcome> fused_map;
+  // The site recommendation once both views are compared: on the fused map
+  // (view 2's grid in older missions), clear of the cables of both views.
   SiteRecommendation recommended_site;
   SiteChoice site;
   ev::LowerProgress lower;  // the lowering step's progress
@@ -79,9 +82,14 @@ struct MissionModel {
 
   std::vector<MissionEvent> log;  // every event but samples and frames
 
-  const CaptureOutcome* capture(int index) const { return captures[index - 1].get(); }
-  // The analysis the site is chosen on: the second capture's (after rotation).
+  // Capture 1 or 2; nullptr for any other index.
+  const CaptureOutcome* capture(int index) const {
+    return index == 1 || index == 2 ? captures[index - 1].get() : nullptr;
+  }
+  // The analysis the site is chosen on and the robot tracked over: the
+  // fused map, else (older missions, or before both captures) the latest capture.
   const CaptureOutcome* site_capture() const {
+    if (fused_map) return fused_map.get();
     return captures[1] ? captures[1].get() : captures[0].get();
   }
 };

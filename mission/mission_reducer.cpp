@@ -41,6 +41,7 @@ struct Reducer {
     m.measured_rotation_deg = p.measured_rotation_deg;
     m.cable_views = p.cable_views;
     m.recommended_site = p.recommendation;
+    m.fused_map = p.fused_map;
   }
   void operator()(const ev::SiteChosen& c) {
     m.site = {c.row, c.col, c.by, c.recommended, c.inside_largest_region, c.clearance_m, false};

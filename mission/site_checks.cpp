@@ -22,9 +22,8 @@ std::vector<std::string> site_blockers(const MissionModel& m) {
 
 std::optional<CableCaution> cable_caution(const MissionModel& m, const MissionConfig& config,
                                           int row, int col) {
-  const CaptureOutcome *first = m.capture(1), *second = m.capture(2);
-  if (!first || !second || !m.cable_views) return std::nullopt;
-  const double d = nearest_cable_m(*first, *second, *m.cable_views, row, col);
+  if (!m.capture(1) || !m.capture(2) || !m.cable_views) return std::nullopt;
+  const double d = nearest_cable_m(m, row, col);
   if (d >= config.min_cable_distance_m) return std::nullopt;
   char text[160];
   std::snprintf(text, sizeof text, "Chosen cell (%d, %d) is %.2f m from a cable (keep %.2f m)", row,

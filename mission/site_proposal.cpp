@@ -8,7 +8,8 @@
 namespace nadir {
 
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match, double keep_from_cables_m) {
+                              CableMatchParams match, double keep_from_cables_m,
+                              std::shared_ptr<const CaptureOutcome> fused_map) {
   ev::SiteProposed p;
   const double yaw_change =
       wrap_heading_deg(second.capture.pose.yaw_deg - first.capture.pose.yaw_deg);
@@ -16,7 +17,15 @@ ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome&
   match.expected_rotation_deg = p.measured_rotation_deg;
   p.cable_views =
       compare_cable_views(first.analysis.cables.cables, second.analysis.cables.cables, match);
-  p.recommendation = recommend_site_across_views(first, second, p.cable_views, keep_from_cables_m);
+  if (fused_map) {
+    p.recommendation = recommend_site_clear_of(
+        fused_map->analysis, cable_hazards(fused_map->analysis.cable_grounds), keep_from_cables_m);
+    p.fused_map = std::move(fused_map);
+    p.has_fused_map = true;
+  } else {
+    p.recommendation =
+        recommend_site_across_views(first, second, p.cable_views, keep_from_cables_m);
+  }
   return p;
 }
 

@@ -9,9 +9,12 @@
 
 namespace nadir {
 
-// keep_from_cables_m: see recommend_site_across_views (0: old archives,
-// proposed before the mission kept that distance).
+// keep_from_cables_m: see recommend_site_clear_of (0: old archives,
+// proposed before the mission kept that distance). With a fused map
+// (fused_capture.h) the site is recommended on it, clear of the cables of
+// both views; without one (old archives) on view 2's grid.
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match, double keep_from_cables_m = 0);
+                              CableMatchParams match, double keep_from_cables_m = 0,
+                              std::shared_ptr<const CaptureOutcome> fused_map = nullptr);
 
 }  // namespace nadir

@@ -80,7 +80,7 @@ ImageSegment line_through(double cc, double cr, double orientation_deg, int widt
 std::vector<HiddenCableMarker> hidden_cable_markers(const MissionModel& m, int view, int width,
                                                     int height) {
   std::vector<HiddenCableMarker> markers;
-  if (!m.cable_views || !m.capture(1) || !m.capture(2)) return markers;
+  if (!m.cable_views || !m.capture(1) || !m.capture(2) || view < 1 || view > 2) return markers;
   for (const HiddenCable& h : m.cable_views->hidden) {
     if (h.view == view) continue;  // seen here: the overlay draws the cable itself
     const CaptureOutcome& from = *m.capture(h.view);

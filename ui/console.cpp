@@ -64,7 +64,7 @@ void Console::apply(Action a) {
       settings_.mode = SceneMode::Both;
       break;
     case Action::CycleCapture:
-      settings_.captures = CapturesShown((int(settings_.captures) + 1) % 3);
+      settings_.captures = CapturesShown((int(settings_.captures) + 1) % 4);
       break;
     case Action::TogglePlanes:
       settings_.planes = !settings_.planes;

@@ -20,7 +20,7 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_3, false, Action::View3D, "3", "3D point cloud"},
     {GLFW_KEY_5, false, Action::ViewBoth, "5", "2D and 3D side by side"},
     {GLFW_KEY_V, false, Action::CycleCapture, "V",
-     "show capture 1, capture 2, or both side by side"},
+     "show the terrain map (both views fused), view 1, view 2, or both views"},
     {GLFW_KEY_B, false, Action::TogglePlanes, "B", "best-fit planes on/off (3D)"},
     {GLFW_KEY_P, false, Action::ToggleCables, "P", "cables on/off (3D)"},
     {GLFW_KEY_F1, false, Action::ColorSlope, "F1", "colour planes by slope"},

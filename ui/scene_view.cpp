@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "engine/analysis/site_overlay.h"
+#include "mission/fused_capture.h"
 #include "ui/cable_marker.h"
 #include "ui/cell_info.h"
 #include "ui/legend.h"
@@ -95,11 +96,13 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
   // The capture selectors beside the mode, or under it in a narrow window.
   if (ImGui::GetContentRegionAvail().x > 620) ImGui::SameLine(0, 30);
   int shown = int(s.captures);
-  ImGui::RadioButton("view 1", &shown, 0);
+  ImGui::RadioButton("map", &shown, 0);
   ImGui::SameLine();
-  ImGui::RadioButton("view 2", &shown, 1);
+  ImGui::RadioButton("view 1", &shown, 1);
   ImGui::SameLine();
-  ImGui::RadioButton("both [V]", &shown, 2);
+  ImGui::RadioButton("view 2", &shown, 2);
+  ImGui::SameLine();
+  ImGui::RadioButton("both views [V]", &shown, 3);
   s.captures = CapturesShown(shown);
 
   const CaptureOutcome* c1 = m.capture(1);
@@ -111,9 +114,12 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
     ImGui::End();
     return;
   }
-  // The single capture to show where only one fits: the chosen one, else the latest.
-  const CaptureOutcome* single = s.captures == CapturesShown::First ? c1 : (c2 ? c2 : c1);
-  if (!single) single = c1 ? c1 : c2;
+  // The single capture to show where only one fits: the chosen one, else
+  // the map (the site's capture), else the latest.
+  const CaptureOutcome* single = s.captures == CapturesShown::First    ? c1
+                                 : s.captures == CapturesShown::Second ? c2
+                                                                       : m.site_capture();
+  if (!single) single = c2 ? c2 : c1;
 
   ImVec2 avail = ImGui::GetContentRegionAvail();
   const float gap = 8;
@@ -167,7 +173,7 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
                              float height) {
   const MissionModel& m = mission.model();
   const int view = c.capture_index;
-  OverlayImage& image = images_[std::clamp(view, 1, 2) - 1];
+  OverlayImage& image = images_[std::clamp(view, 1, 3) - 1];
   if (image.of != &c) {
     image.texture.upload(draw_site_overlay(c.capture.cloud, c.analysis));
     image.of = &c;
@@ -177,10 +183,15 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
 
   // Caption above the image: which view, what it found.
   const bool is_site_view = &c == m.site_capture();
-  ImGui::Text(
-      "View %d %s: %d cable(s)%s", view, view == 1 ? "(before rotation)" : "(after rotation)",
-      int(c.analysis.cables.cables.size()),
-      is_site_view && m.state == MissionState::ChooseSite ? "  - click a cell to choose it" : "");
+  const char* choose =
+      is_site_view && m.state == MissionState::ChooseSite ? "  - click a cell to choose it" : "";
+  if (view == kFusedCaptureIndex)
+    ImGui::Text("Terrain map, views 1 and 2 fused: keeps clear of %d cable(s)%s",
+                int(c.analysis.cable_grounds.size()), choose);
+  else
+    ImGui::Text("View %d %s: %d cable(s)%s", view,
+                view == 1 ? "(before rotation)" : "(after rotation)",
+                int(c.analysis.cables.cables.size()), choose);
   const float caption_h = ImGui::GetTextLineHeightWithSpacing();
   const float scale = std::min(width / float(img_w), (height - caption_h) / float(img_h));
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -208,8 +219,9 @@ void SceneView::draw_capture(MissionControl& mission, const CaptureOutcome& c, f
   if (is_site_view && m.site.row >= 0 && m.site.row < g.rows && m.site.col < g.cols)
     cell_rect(m.site.row * g.cols + m.site.col, IM_COL32(255, 255, 255, 255), 3, false);
   if (is_site_view) draw_robot(draw, m, g, to_screen);
-  // Hidden cables: a dashed line where the other view saw one.
-  if (m.cable_views) {
+  // Hidden cables: a dashed line where the other view saw one (the map
+  // draws every cable of both views itself).
+  if (m.cable_views && view != kFusedCaptureIndex) {
     for (const HiddenCableMarker& mk : hidden_cable_markers(m, view, img_w, img_h)) {
       const ImVec2 a = to_screen(mk.segment.col0, mk.segment.row0);
       const ImVec2 b = to_screen(mk.segment.col1, mk.segment.row1);

@@ -24,7 +24,7 @@ class SceneView {
     const CaptureOutcome* of = nullptr;
     Texture texture;
   };
-  OverlayImage images_[2];
+  OverlayImage images_[3];  // views 1 and 2, the fused map
   CloudView3D cloud_view_;
 };
 

@@ -6,12 +6,14 @@
 
 namespace nadir::ui {
 
-enum class SceneMode { Image2D, Cloud3D, Both };   // keys 2, 3, 5
-enum class CapturesShown { First, Second, Both };  // key V cycles
+enum class SceneMode { Image2D, Cloud3D, Both };  // keys 2, 3, 5
+// Key V cycles. Map: the terrain map the site is chosen on (both views fused;
+// the latest view in missions recorded before maps were fused).
+enum class CapturesShown { Map, First, Second, Both };
 
 struct ViewSettings {
   SceneMode mode = SceneMode::Image2D;
-  CapturesShown captures = CapturesShown::Both;
+  CapturesShown captures = CapturesShown::Map;
   bool planes = true;                                    // B
   bool cables = true;                                    // P
   CellColoring coloring = CellColoring::Traversability;  // F1..F5

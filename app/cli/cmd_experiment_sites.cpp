@@ -182,7 +182,7 @@ void judge_site(const MissionModel& m, const sim::World& world, const SiteTruthR
   r->truth = site_truth(world, r->x_m, r->y_m, rule);
   r->under_cable = r->truth.cable_distance_m < rule.disc_radius_m;
   if (m.capture(1) && m.capture(2) && m.cable_views)
-    r->tool_cable_m = nearest_cable_m(*m.capture(1), *m.capture(2), *m.cable_views, r->row, r->col);
+    r->tool_cable_m = nearest_cable_m(m, r->row, r->col);
 }
 
 // Flies one seed's mission to touch-down, a refusal or 600 s.

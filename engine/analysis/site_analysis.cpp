@@ -2,8 +2,6 @@
 // (engine/analysis/cable_ground.h) and leave the planes (cable_points.h).
 #include "engine/analysis/site_analysis.h"
 
-#include <time.h>
-
 #include <algorithm>
 
 #include "engine/analysis/cable_ground.h"
@@ -11,16 +9,6 @@
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
-namespace {
-
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-}
-
-}  // namespace
-
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
                            AnalysisWorkspace* workspace) {
   AnalysisWorkspace own;

@@ -2,7 +2,9 @@
 #include "engine/analysis/site_overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 namespace nadir {
 namespace {
@@ -24,7 +26,7 @@ void draw_cells(cv::Mat& image, const SiteAnalysis& a) {
     if (!cell.valid) continue;
     const bool in_largest =
         t.largest_region >= 0 && t.region_of_cell[i] == t.regions[std::size_t(t.largest_region)].id;
-    const cv::Scalar& color = in_largest          ? overlay_colors::kLargestRegion
+    const cv::Scalar& color = in_largest        ? overlay_colors::kLargestRegion
                               : t.acceptable[i] ? overlay_colors::kAcceptable
                                                 : overlay_colors::kUnacceptable;
     tint(image, cell_rect(cell), color, 0.35);
@@ -53,12 +55,44 @@ void draw_dropoffs(cv::Mat& image, const SiteAnalysis& a) {
 
 void draw_cables(cv::Mat& image, const SiteAnalysis& a) {
   for (const Cable& cable : a.cables.cables) {
-    const cv::Vec3b color = cable.cls == CableClass::Primary
-                                ? cv::Vec3b(0, 0, 255)
-                                : cv::Vec3b(200, 40, 160);
+    const cv::Vec3b color =
+        cable.cls == CableClass::Primary ? cv::Vec3b(0, 0, 255) : cv::Vec3b(200, 40, 160);
     for (const PixelRC& px : cable.pixels)
       if (px.row < image.rows && px.col < image.cols) image.at<cv::Vec3b>(px.row, px.col) = color;
   }
+}
+
+// Where a ground point (camera x/y) is in the image: its ray through the
+// plane of the cell it falls in, found from the ray at the mean depth.
+std::optional<cv::Point> ground_pixel(const PlaneGrid& g, const GroundPoint& p, double mean_z) {
+  double z = mean_z;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double col = g.fx_px * p.x_m / z + g.cx_px, row = g.fy_px * p.y_m / z + g.cy_px;
+    const int index = g.cell_index_of_pixel(row, col);
+    if (index < 0 || !g.cells[std::size_t(index)].valid) break;
+    const CellPlane& c = g.cells[std::size_t(index)];
+    const double on_plane = c.a * p.x_m + c.b * p.y_m + c.c;
+    if (on_plane > 0) z = on_plane;
+  }
+  const double col = g.fx_px * p.x_m / z + g.cx_px, row = g.fy_px * p.y_m / z + g.cy_px;
+  if (!std::isfinite(col) || !std::isfinite(row)) return std::nullopt;
+  return cv::Point(int(std::lround(col)), int(std::lround(row)));
+}
+
+// A map without cables of its own (the fused map) shows those it keeps
+// clear of: the ground under every cable of both views, dotted.
+void draw_cable_grounds(cv::Mat& image, const SiteAnalysis& a) {
+  const PlaneGrid& g = a.grid;
+  if (!a.cables.cables.empty() || a.cable_grounds.empty() || !g.has_camera) return;
+  double z_sum = 0;
+  int n = 0;
+  for (const CellPlane& c : g.cells)
+    if (c.valid) z_sum += c.centroid_z_m, ++n;
+  if (n == 0) return;
+  for (const CableGround& cable : a.cable_grounds)
+    for (std::size_t k = 0; k < cable.below_m.size(); k += 3)
+      if (const auto px = ground_pixel(g, cable.below_m[k], z_sum / n))
+        cv::circle(image, *px, 2, overlay_colors::kPrimaryCable, cv::FILLED);
 }
 
 void draw_site(cv::Mat& image, const SiteAnalysis& a) {
@@ -103,6 +137,7 @@ cv::Mat draw_site_overlay(const PointCloud& cloud, const SiteAnalysis& analysis)
   draw_cells(image, analysis);
   draw_dropoffs(image, analysis);
   draw_cables(image, analysis);
+  draw_cable_grounds(image, analysis);
   draw_site(image, analysis);
   return image;
 }

@@ -1,7 +1,8 @@
 // The picture the thesis' viewer showed, as an image: the reference image
 // with acceptable cells green, others red, the largest region teal, drop-offs
 // inside it as red borders, cables red (primary) and purple (secondary), and
-// the recommended site.
+// the recommended site. A map without cables of its own (two views fused)
+// shows the ground under the cables it keeps clear of as red dots.
 #pragma once
 
 #include <opencv2/core.hpp>

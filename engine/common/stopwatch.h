@@ -1,5 +1,8 @@
-// Stopwatch: wall-clock milliseconds for the timings the engine reports.
+// Stopwatch: wall-clock milliseconds for the timings the engine reports, and
+// the calling thread's CPU time beside them.
 #pragma once
+
+#include <time.h>
 
 #include <chrono>
 
@@ -17,5 +20,12 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+// CPU time the calling thread has used (ms).
+inline double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
 
 }  // namespace nadir

@@ -23,6 +23,7 @@
 
 #include "engine/analysis/site_analysis.h"
 #include "engine/cloud/cloud_file.h"
+#include "engine/common/stopwatch.h"
 #include "tests/bench/thesis_analysis.h"
 #include "tests/support/synthetic_cloud.h"
 
@@ -42,12 +43,6 @@ PointCloud make_dense_cloud() {
 const PointCloud& dense_cloud() {
   static const PointCloud cloud = make_dense_cloud();
   return cloud;
-}
-
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 double median(std::vector<double> v) {

@@ -87,28 +87,31 @@ while (($(open_alarms) > 0)); do
 done
 log "alarms acknowledged (K, Ctrl+K)"
 
-# V twice: only view 2, the one the site is chosen on. Click two cells by
-# where the grid puts them on screen: one beside the recommended site, then
-# the recommended site itself; the archive must name exactly those cells.
+# The terrain map (both views fused, the scene's default view) is the one
+# the site is chosen on. Click two cells by where the map's grid puts them
+# on screen: one beside the recommended site, then the recommended site
+# itself; the archive must name exactly those cells.
 read -r site_row site_col recommended < <(sql "$LAST_CHOICE")
 [[ $recommended == 1 ]] || fail "the mission's first site choice is not its recommendation"
 read -r img_w img_h rows cols < <(sql "SELECT json_extract(result_json, '\$.input.width') || ' ' ||
   json_extract(result_json, '\$.input.height') || ' ' || json_extract(result_json, '\$.grid.rows')
   || ' ' || json_extract(result_json, '\$.grid.cols') FROM analyses WHERE mission_id = $MISSION
-  AND capture_index = 2")
-((img_w > 0 && rows > 0)) || fail "no analysis of capture 2 in the archive"
-other_row=$((site_row + 2 < rows ? site_row + 2 : site_row - 2))
-other_col=$((site_col + 3 < cols ? site_col + 3 : site_col - 3))
-key v v
+  AND capture_index = 3")
+((img_w > 0 && rows > 0)) || fail "no analysis of the fused map (capture_index 3) in the archive"
+# The other cell lies toward the map's middle: the fused map's corners are
+# beyond both views (no data, not choosable).
+other_row=$((site_row < rows / 2 ? site_row + 2 : site_row - 2))
+other_col=$((site_col < cols / 2 ? site_col + 3 : site_col - 3))
 click_cell() {  # click_cell ROW COL NAME
   local x=0 y=0 left top w h t0=$EPOCHREALTIME chosen previous=""
+  pointer_away  # the last click's tooltip would cover the map
   # The same place in two screenshots in a row: the V presses have been
   # drawn (a slow frame could still show both views).
   while :; do
     read -r x y left top w h < <(shot "$3" cell "$img_w" "$img_h" "$rows" "$cols" "$1" "$2")
     ((x > 0)) && [[ $previous == "$x $y $w $h" ]] && break
     previous="$x $y $w $h"
-    older_than "$t0" "$STEP_TIMEOUT" && fail "view 2 not found alone on screen after V V"
+    older_than "$t0" "$STEP_TIMEOUT" && fail "the terrain map not found on screen"
     sleep 0.5
   done
   chosen=$(sql "$CHOSEN")
@@ -124,7 +127,7 @@ click_cell "$site_row" "$site_col" site-chosen
 read -r _ _ recommended < <(sql "$LAST_CHOICE")
 [[ $recommended == 1 ]] || fail "the recommended cell ($site_row, $site_col) is no longer recommended"
 pointer_away
-key v  # both views again
+
 
 # --- 5. Accept: Enter alone does not lower, held 1.5 s it does; track ---------------
 key Return
@@ -223,7 +226,7 @@ captures=$(sql "SELECT COUNT(*) FROM captures WHERE mission_id = $MISSION")
 analyses=$(sql "SELECT COUNT(*) FROM analyses WHERE mission_id = $MISSION")
 samples=$(sql "SELECT COUNT(*) || ' (' || IFNULL(SUM(detected), 0) || ' detected)' FROM track_samples
   WHERE mission_id = $MISSION")
-[[ $captures -eq 2 && $analyses -eq 2 ]] || fail "captures $captures, analyses $analyses; want 2 and 2"
+[[ $captures -eq 2 && $analyses -eq 3 ]] || fail "captures $captures, analyses $analyses; want 2 and 3 (the fused map)"
 log "archive: outcome $outcome, $captures captures, $analyses analyses, track samples $samples"
 cp "$DB" "$ART/mission.db"
 echo "gui_mission: PASS in $(since "$START") s"

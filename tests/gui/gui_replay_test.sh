@@ -97,6 +97,10 @@ while [[ $last != Done ]]; do
   log "] x$presses: $state"
   last=$state
   if [[ $state == ChooseSite ]]; then
+    # One event on: the site's proposal, and the fused map it was made on,
+    # which the operator's screenshot shows.
+    key bracketright
+    sleep 1
     wait_overlay replay-choose-site
     log "overlay: $TEAL teal px, $RED red px (the captures re-analysed)"
     # The same views as the operator's at that step: the share of teal

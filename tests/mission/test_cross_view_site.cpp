@@ -74,10 +74,15 @@ TEST(RecommendSiteAcrossViews, KeepsClearOfACableOnlyTheFirstViewSaw) {
   EXPECT_LT(across.clearance_m, alone.clearance_m) << "the cable counts in the clearance";
   EXPECT_LE(across.clearance_m, across_d + 0.05);
   // The distance a manual choice is checked with: to the nearest cable point
-  // (the ground under the cable's edge pixels: within a few cm of the line).
-  EXPECT_LT(nearest_cable_m(one, two, views, alone.row, alone.col), 0.15);
-  EXPECT_GT(nearest_cable_m(one, two, views, across.row, across.col), 0.25);
-  EXPECT_NEAR(nearest_cable_m(one, two, views, across.row, across.col), across_d, 0.08);
+  // (the ground under the cable's edge pixels: within a few cm of the line),
+  // here of a mission recorded before maps were fused (no fused map).
+  MissionModel m;
+  m.captures[0] = std::make_shared<const CaptureOutcome>(one);
+  m.captures[1] = std::make_shared<const CaptureOutcome>(two);
+  m.cable_views = views;
+  EXPECT_LT(nearest_cable_m(m, alone.row, alone.col), 0.15);
+  EXPECT_GT(nearest_cable_m(m, across.row, across.col), 0.25);
+  EXPECT_NEAR(nearest_cable_m(m, across.row, across.col), across_d, 0.08);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission/alarm_keys.h"
+#include "mission/fused_capture.h"
 #include "mission/memory_store.h"
 #include "mission/mission.h"
 #include "mission/step_guidance.h"
@@ -79,7 +80,8 @@ TEST_F(MissionTest, FullMissionVisitsEveryStateInOrder) {
   const auto& stored = store.mission(mission->mission_id());
   EXPECT_EQ(stored.outcome, "completed");
   EXPECT_EQ(stored.captures.size(), 2u);
-  EXPECT_EQ(stored.analyses.size(), 2u);
+  ASSERT_EQ(stored.analyses.size(), 3u) << "both captures' and the fused map's";
+  EXPECT_EQ(stored.analyses[2].capture_index, kFusedCaptureIndex);
   EXPECT_GE(stored.track.size(), 5u);
   EXPECT_FALSE(stored.captures[0].left_png.empty());
   EXPECT_FALSE(stored.captures[0].cloud_blob.empty());

@@ -118,6 +118,7 @@ inline std::string model_difference(const MissionModel& a, const MissionModel& b
       .field("rotation_target_yaw_deg", a.rotation_target_yaw_deg, b.rotation_target_yaw_deg);
   for (int i = 1; i <= 2; ++i)
     diff_capture(d, "capture" + std::to_string(i), a.capture(i), b.capture(i));
+  diff_capture(d, "fused_map", a.fused_map.get(), b.fused_map.get());
   d.field("cable_views present", a.cable_views.has_value(), b.cable_views.has_value());
   if (a.cable_views && b.cable_views)
     d.field("cable_views.matches", a.cable_views->matches.size(), b.cable_views->matches.size())

@@ -14,6 +14,7 @@
 #include "db/mission_loader.h"
 #include "db/sqlite_mission_store.h"
 #include "mission/auto_operator.h"
+#include "mission/fused_capture.h"
 #include "mission/sim/sim_devices.h"
 #include "replay/replay_timeline.h"
 #include "report/report_export.h"
@@ -121,7 +122,8 @@ TEST_F(EndToEndTest, TheArchiveHoldsTheWholeMission) {
     EXPECT_GT(m.captures[i].cloud_blob.size(), 1000u);
   }
   EXPECT_NEAR(m.captures[1].pose.yaw_deg - m.captures[0].pose.yaw_deg, 45, 3);
-  ASSERT_EQ(m.analyses.size(), 2u);
+  ASSERT_EQ(m.analyses.size(), 3u) << "both captures' and the fused map's";
+  EXPECT_EQ(m.analyses[2].capture_index, kFusedCaptureIndex);
   for (const AnalysisRecord& a : m.analyses) {
     const auto result = nlohmann::json::parse(a.result_json);
     EXPECT_TRUE(result.contains("site"));
@@ -226,6 +228,8 @@ TEST_F(EndToEndTest, ReplayMatchesTheLiveStatesAndAnalyses) {
   const MissionModel end = timeline.model_at(timeline.duration_s());
   EXPECT_EQ(end.state, MissionState::Done);
   ASSERT_TRUE(end.capture(1) && end.capture(2));
+  ASSERT_TRUE(end.fused_map) << "the site's map is fused again from the stored captures";
+  EXPECT_EQ(end.site_capture(), end.fused_map.get());
   EXPECT_TRUE(end.cable_views.has_value());
   EXPECT_GE(end.site.row, 0);
   for (const Alarm* a : end.alarms.unacknowledged())
