@@ -52,12 +52,29 @@ nlohmann::json cable_to_json(const Cable& cable) {
           {"pixels", cable.pixels.size()}};
 }
 
+namespace {
+
+nlohmann::json cable_ground_to_json(const CableGround& g) {
+  // At most kMaxGroundPoints of the points under it, evenly spaced along
+  // its pixels: enough to redraw and measure it, small in the archive.
+  constexpr std::size_t kMaxGroundPoints = 64;
+  nlohmann::json below = nlohmann::json::array();
+  const std::size_t n = g.below_m.size();
+  const std::size_t step = std::max<std::size_t>(1, (n + kMaxGroundPoints - 1) / kMaxGroundPoints);
+  for (std::size_t k = 0; k < n; k += step) below.push_back({g.below_m[k].x_m, g.below_m[k].y_m});
+  return {{"height_m", g.height_m}, {"elevated_points", g.elevated_points}, {"below_m", below}};
+}
+
+}  // namespace
+
 nlohmann::json site_analysis_to_json(const SiteAnalysis& a, const PointCloud& cloud,
                                      const CloudSource& source, const AnalysisParams& params) {
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < a.grid.cells.size(); ++i) cells.push_back(cell_to_json(a, i));
   nlohmann::json cables = nlohmann::json::array();
   for (const Cable& cable : a.cables.cables) cables.push_back(cable_to_json(cable));
+  nlohmann::json grounds = nlohmann::json::array();
+  for (const CableGround& g : a.cable_grounds) grounds.push_back(cable_ground_to_json(g));
   nlohmann::json dropoffs = nlohmann::json::array();
   for (const DropOff& d : a.traversability.dropoffs)
     dropoffs.push_back({{"cell_a", d.cell_a}, {"cell_b", d.cell_b}, {"step_m", d.step_m}});
@@ -80,6 +97,9 @@ nlohmann::json site_analysis_to_json(const SiteAnalysis& a, const PointCloud& cl
       {"dropoffs", std::move(dropoffs)},
       {"site", site_to_json(a.site)},
       {"cables", std::move(cables)},
+      // Where each cable is over the ground (camera x/y, metres) and how
+      // high: one per cable above, then (on a fused map) those of the other view.
+      {"cable_grounds", std::move(grounds)},
       {"timings_ms",
        {{"planes", a.timings.planes_ms},
         {"cables", a.timings.cables_ms},

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <string>
 
 namespace nadir {
 namespace {
@@ -79,20 +81,37 @@ std::optional<cv::Point> ground_pixel(const PlaneGrid& g, const GroundPoint& p, 
   return cv::Point(int(std::lround(col)), int(std::lround(row)));
 }
 
-// A map without cables of its own (the fused map) shows those it keeps
-// clear of: the ground under every cable of both views, dotted.
+// Text with a dark outline: readable on any cell colour.
+void outlined_text(cv::Mat& image, const std::string& text, cv::Point at) {
+  const int font = cv::FONT_HERSHEY_SIMPLEX;
+  cv::putText(image, text, at, font, 0.45, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(image, text, at, font, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
+// Every cable's height above the ground beside it, written at the middle of
+// the ground under it. A map without cables of its own (the fused map) also
+// dots that ground: the cables of both views it keeps clear of.
 void draw_cable_grounds(cv::Mat& image, const SiteAnalysis& a) {
   const PlaneGrid& g = a.grid;
-  if (!a.cables.cables.empty() || a.cable_grounds.empty() || !g.has_camera) return;
+  if (a.cable_grounds.empty() || !g.has_camera) return;
   double z_sum = 0;
   int n = 0;
   for (const CellPlane& c : g.cells)
     if (c.valid) z_sum += c.centroid_z_m, ++n;
   if (n == 0) return;
-  for (const CableGround& cable : a.cable_grounds)
-    for (std::size_t k = 0; k < cable.below_m.size(); k += 3)
+  const bool dotted = a.cables.cables.empty();
+  for (const CableGround& cable : a.cable_grounds) {
+    if (cable.below_m.empty()) continue;
+    for (std::size_t k = 0; dotted && k < cable.below_m.size(); k += 3)
       if (const auto px = ground_pixel(g, cable.below_m[k], z_sum / n))
         cv::circle(image, *px, 2, overlay_colors::kPrimaryCable, cv::FILLED);
+    if (cable.elevated_points <= 0) continue;  // no height measured
+    const auto mid = ground_pixel(g, cable.below_m[cable.below_m.size() / 2], z_sum / n);
+    if (!mid) continue;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f m up", cable.height_m);
+    outlined_text(image, text, {mid->x + 6, mid->y - 6});
+  }
 }
 
 void draw_site(cv::Mat& image, const SiteAnalysis& a) {
