@@ -2,55 +2,59 @@
 #include "mission/cross_view_site.h"
 
 #include "engine/analysis/cable_ground.h"
+#include "mission/fused_capture.h"
 #include "mission/robot_cell.h"
 
 namespace nadir {
 
 GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutcome& to,
                                   GroundPoint p) {
-  const CaptureGroundFrame a = capture_ground_frame(from), b = capture_ground_frame(to);
-  const double e = a.cam_e + p.x_m * a.right_e - p.y_m * a.fwd_e;
-  const double n = a.cam_n + p.x_m * a.right_n - p.y_m * a.fwd_n;
-  const double de = e - b.cam_e, dn = n - b.cam_n;
-  return {de * b.right_e + dn * b.right_n, -(de * b.fwd_e + dn * b.fwd_n)};
+  const std::array<double, 3> q = capture_to_capture(from, to).apply(p.x_m, p.y_m, 0);
+  return {q[0], q[1]};
 }
 
 std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison) {
-  std::vector<GroundPoint> hazards = cable_hazards(
-      second.capture.cloud, second.analysis.grid, second.analysis.cables.cables);
-  std::vector<Cable> first_only;
+  std::vector<GroundPoint> hazards = cable_hazards(second.analysis.cable_grounds);
   for (const HiddenCable& h : comparison.hidden)
     if (h.view == 1 && h.cable_index >= 0 &&
-        std::size_t(h.cable_index) < first.analysis.cables.cables.size())
-      first_only.push_back(first.analysis.cables.cables[std::size_t(h.cable_index)]);
-  for (const GroundPoint& p : cable_hazards(first.capture.cloud, first.analysis.grid, first_only))
-    hazards.push_back(transfer_ground_point(first, second, p));
+        std::size_t(h.cable_index) < first.analysis.cable_grounds.size())
+      for (const GroundPoint& p : first.analysis.cable_grounds[std::size_t(h.cable_index)].below_m)
+        hazards.push_back(transfer_ground_point(first, second, p));
   return hazards;
 }
 
-SiteAssessment assess_site_across_views(const CaptureOutcome& first, const CaptureOutcome& second,
-                                        const CableViewComparison& comparison,
-                                        const SiteParams& params, int row, int col) {
-  const std::vector<GroundPoint> hazards = cross_view_cable_hazards(first, second, comparison);
-  return assess_site({second.analysis.grid, second.analysis.traversability, second.capture.cloud,
-                      hazards, params},
-                     row, col);
+std::vector<GroundPoint> site_cable_hazards(const MissionModel& m) {
+  if (m.fused_map) return cable_hazards(m.fused_map->analysis.cable_grounds);
+  if (!m.capture(1) || !m.capture(2) || !m.cable_views) return {};
+  return cross_view_cable_hazards(*m.capture(1), *m.capture(2), *m.cable_views);
 }
 
-double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
-                       const CableViewComparison& comparison, int row, int col) {
-  return assess_site_across_views(first, second, comparison, SiteParams{}, row, col).hazard_m;
+SiteAssessment assess_site_in(const MissionModel& m, const SiteParams& params, int row, int col) {
+  const CaptureOutcome* c = m.site_capture();
+  if (!c) return {};
+  const std::vector<GroundPoint> hazards = site_cable_hazards(m);
+  return assess_site(
+      {c->analysis.grid, c->analysis.traversability, c->capture.cloud, hazards, params}, row, col);
+}
+
+double nearest_cable_m(const MissionModel& m, int row, int col) {
+  return assess_site_in(m, SiteParams{}, row, col).hazard_m;
+}
+
+SiteRecommendation recommend_site_on(const CaptureOutcome& map,
+                                     const std::vector<GroundPoint>& hazards,
+                                     const SiteParams& params) {
+  return recommend_site(
+      {map.analysis.grid, map.analysis.traversability, map.capture.cloud, hazards, params});
 }
 
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,
                                                const SiteParams& params) {
-  const std::vector<GroundPoint> hazards = cross_view_cable_hazards(first, second, comparison);
-  return recommend_site({second.analysis.grid, second.analysis.traversability,
-                         second.capture.cloud, hazards, params});
+  return recommend_site_on(second, cross_view_cable_hazards(first, second, comparison), params);
 }
 
 }  // namespace nadir

@@ -23,19 +23,28 @@ std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
                                                   const CaptureOutcome& second,
                                                   const CableViewComparison& comparison);
 
-// How `second`'s cell (row, col) measures up as a site (assess_site), with
-// the cables of both views as hazards.
-SiteAssessment assess_site_across_views(const CaptureOutcome& first, const CaptureOutcome& second,
-                                        const CableViewComparison& comparison,
-                                        const SiteParams& params, int row, int col);
+// The cable points the site keeps clear of, in the frame of the model's
+// site_capture(): the fused map's cables of both views, else (older
+// missions) cross_view_cable_hazards; empty before both captures.
+std::vector<GroundPoint> site_cable_hazards(const MissionModel& m);
 
-// Distance (m) from the centre of `second`'s cell to the nearest of those
-// points (assess_site_across_views' hazard_m); infinity when there is none.
-double nearest_cable_m(const CaptureOutcome& first, const CaptureOutcome& second,
-                       const CableViewComparison& comparison, int row, int col);
+// How site_capture()'s cell (row, col) measures up as a site (assess_site),
+// with site_cable_hazards as the hazards.
+SiteAssessment assess_site_in(const MissionModel& m, const SiteParams& params, int row, int col);
 
-// The recommendation (recommend_site) on `second`'s grid and cloud with the
-// cables of both views as hazards.
+// Distance (m) from the centre of site_capture()'s cell to the nearest of
+// those points; infinity when there is none.
+double nearest_cable_m(const MissionModel& m, int row, int col);
+
+// The recommendation (recommend_site) on `map`'s grid and cloud keeping
+// clear of `hazards`.
+SiteRecommendation recommend_site_on(const CaptureOutcome& map,
+                                     const std::vector<GroundPoint>& hazards,
+                                     const SiteParams& params);
+
+// The recommendation on `second`'s grid and cloud with `second`'s cables
+// plus every cable of `first` that the comparison found in view 1 only
+// (missions recorded before maps were fused).
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,

@@ -2,8 +2,6 @@
 // (engine/analysis/cable_ground.h) and leave the planes (cable_points.h).
 #include "engine/analysis/site_analysis.h"
 
-#include <time.h>
-
 #include <algorithm>
 
 #include "engine/analysis/cable_ground.h"
@@ -11,16 +9,6 @@
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
-namespace {
-
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-}
-
-}  // namespace
-
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
                            AnalysisWorkspace* workspace) {
   AnalysisWorkspace own;
@@ -52,9 +40,12 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   result.timings.traversability_ms = step.elapsed_ms();
 
   step.restart();
-  ws.hazards = cable_hazards(cloud, result.grid, result.cables.cables);
+  result.cable_grounds = locate_cables(cloud, result.grid, result.cables.cables);
+  const std::vector<GroundPoint> hazards = cable_hazards(result.cable_grounds);
+  // The footprint's disc is fitted to the ground's points, not the cables'.
+  const PointCloud& ground = result.cable_points > 0 ? ws.ground : cloud;
   result.site =
-      recommend_site({result.grid, result.traversability, cloud, ws.hazards, params.site});
+      recommend_site({result.grid, result.traversability, ground, hazards, params.site});
   result.timings.site_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;

@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/analysis/cable_ground.h"
 #include "engine/analysis/site_analysis.h"
 #include "engine/cloud/cloud_file.h"
+#include "engine/common/stopwatch.h"
 #include "tests/bench/thesis_analysis.h"
 #include "tests/support/synthetic_cloud.h"
 
@@ -43,12 +43,6 @@ PointCloud make_dense_cloud() {
 const PointCloud& dense_cloud() {
   static const PointCloud cloud = make_dense_cloud();
   return cloud;
-}
-
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 double median(std::vector<double> v) {
@@ -138,7 +132,7 @@ void BM_Warm_Site(benchmark::State& state) {
   const AnalysisParams params;
   const PointCloud& cloud = dense_cloud();
   const SiteAnalysis a = analyze_cloud(cloud, params);
-  const std::vector<GroundPoint> hazards = cable_hazards(cloud, a.grid, a.cables.cables);
+  const std::vector<GroundPoint> hazards = cable_hazards(a.cable_grounds);
   measure(state, "warm_site", [&] {
     benchmark::DoNotOptimize(
         recommend_site({a.grid, a.traversability, cloud, hazards, params.site}));

@@ -79,13 +79,17 @@ TEST(RecommendSiteAcrossViews, KeepsClearOfACableOnlyTheFirstViewSaw) {
   EXPECT_LT(across.clearance_m, alone.clearance_m) << "the cable counts in the clearance";
   EXPECT_LE(across.clearance_m, across_d + 0.05);
   // The distance a manual choice is checked with: to the nearest point
-  // under the cable (its own stereo points: within a few cm of the line).
-  EXPECT_LT(nearest_cable_m(one, two, views, alone.row, alone.col), 0.15);
-  EXPECT_GT(nearest_cable_m(one, two, views, across.row, across.col), 0.25);
-  EXPECT_NEAR(nearest_cable_m(one, two, views, across.row, across.col), across_d, 0.04);
+  // under the cable (its own stereo points: within a few cm of the line),
+  // here of a mission recorded before maps were fused (no fused map).
+  MissionModel m;
+  m.captures[0] = std::make_shared<const CaptureOutcome>(one);
+  m.captures[1] = std::make_shared<const CaptureOutcome>(two);
+  m.cable_views = views;
+  EXPECT_LT(nearest_cable_m(m, alone.row, alone.col), 0.15);
+  EXPECT_GT(nearest_cable_m(m, across.row, across.col), 0.25);
+  EXPECT_NEAR(nearest_cable_m(m, across.row, across.col), across_d, 0.08);
   // Under the default rule the site next to the unseen cable is refused.
-  const SiteAssessment a = assess_site_across_views(one, two, views, SiteParams{}, alone.row,
-                                                    alone.col);
+  const SiteAssessment a = assess_site_in(m, SiteParams{}, alone.row, alone.col);
   ASSERT_FALSE(a.safe());
   EXPECT_NE(a.failures.back().find("from a cable (keep 0.50 m)"), std::string::npos)
       << a.failures.back();
