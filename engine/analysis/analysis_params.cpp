@@ -14,9 +14,11 @@
 namespace nadir {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TerrainParams, grid_rows, grid_cols, min_points_per_cell,
-                                   density_limit_base, robot_slope_limit_deg,
-                                   max_normal_difference_deg, max_border_dropoff_m,
-                                   compute_kurtosis)
+                                   density_limit_base, robot_slope_limit_deg, stereo_baseline_m,
+                                   disparity_sigma_px, noise_tolerance_sigmas,
+                                   max_noise_widening_deg, slope_support_radius_cells,
+                                   median_neighbor_angle, max_normal_difference_deg,
+                                   max_border_dropoff_m, compute_kurtosis)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobel_threshold,
                                    theta_bins, rho_bins, min_votes, primary_ratio, secondary_ratio,
                                    secondary_min_rho_separation_bins, theta_subdivisions,
@@ -116,6 +118,11 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.integer("terrain.min_points_per_cell", t.min_points_per_cell, 3, 1000000);
   r.real("terrain.density_limit_base", t.density_limit_base, 0, 1e6, true);
   r.real("terrain.robot_slope_limit_deg", t.robot_slope_limit_deg, 0, 89.9, true);
+  r.real("terrain.stereo_baseline_m", t.stereo_baseline_m, 0, 100);
+  r.real("terrain.disparity_sigma_px", t.disparity_sigma_px, 0, 100);
+  r.real("terrain.noise_tolerance_sigmas", t.noise_tolerance_sigmas, 0, 100);
+  r.real("terrain.max_noise_widening_deg", t.max_noise_widening_deg, 0, 90);
+  r.integer("terrain.slope_support_radius_cells", t.slope_support_radius_cells, 0, 5);
   r.real("terrain.max_normal_difference_deg", t.max_normal_difference_deg, 0, 180);
   r.real("terrain.max_border_dropoff_m", t.max_border_dropoff_m, 0, 100, true);
   const CableParams& c = p.cables;

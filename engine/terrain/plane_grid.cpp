@@ -84,8 +84,25 @@ double angle_between_deg(const std::array<double, 3>& p, const std::array<double
   return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * kRadToDeg;
 }
 
+// Tilt sigma (degrees, per axis) of a least-squares plane over the cell's
+// points when each depth has independent noise sigma_z: the covariance of
+// (a, b) is sigma_z^2 * S^-1, S the centred x/y scatter (cxx, cxy, cyy).
+double slope_sigma_deg(const PlaneGrid& grid, const TerrainParams& params, double depth_m,
+                       double cxx, double cxy, double cyy) {
+  if (!grid.has_camera || !(params.stereo_baseline_m > 0)) return 0;
+  const double sigma_z_m =
+      depth_m * depth_m * params.disparity_sigma_px / (grid.fx_px * params.stereo_baseline_m);
+  const double det = cxx * cyy - cxy * cxy;
+  if (!(det > 0)) return 0;
+  const double trace_inverse = (cxx + cyy) / det;
+  const double sigma_rad = sigma_z_m * std::sqrt(0.5 * trace_inverse);
+  return std::isfinite(sigma_rad) ? std::atan(sigma_rad) * kRadToDeg : 0;
+}
+
 // Solves the cell's plane from its sums; leaves it invalid when degenerate.
-void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
+void solve_cell(const CellSums& s, const PlaneGrid& grid, const TerrainParams& params,
+                CellPlane& cell) {
+  const int min_points = params.min_points_per_cell;
   cell.points = int(s.n);
   if (s.n < std::max(min_points, 3)) return;
   const double n = double(s.n);
@@ -126,6 +143,7 @@ void solve_cell(const CellSums& s, int min_points, CellPlane& cell) {
   cell.normal = {-a / len, -b / len, 1.0 / len};
   cell.slope_deg = std::atan(std::hypot(a, b)) * kRadToDeg;
   cell.rms_residual_m = std::sqrt(std::max(0.0, czz - a * cxz - b * cyz) / n);
+  cell.slope_sigma_deg = slope_sigma_deg(grid, params, cell.centroid_z_m, cxx, cxy, cyy);
   cell.x_min_m = s.lo[0];
   cell.x_max_m = s.hi[0];
   cell.y_min_m = s.lo[1];
@@ -231,9 +249,17 @@ int PlaneGrid::cell_index_of_pixel(double row_px, double col_px) const {
   return locate(row_px, height_px, rows) * cols + locate(col_px, width_px, cols);
 }
 
+// A cell's points as centred moments (means and centred second moments), so
+// the moments of several cells combine exactly (parallel axis theorem).
+struct Moments {
+  double n = 0, mx = 0, my = 0, mz = 0;
+  double cxx = 0, cxy = 0, cyy = 0, cxz = 0, cyz = 0;
+};
+
 struct PlaneGridScratch::Buffers {
   std::vector<int> row_bin, col_bin;  // pixel row/column -> grid row/column
   std::vector<CellSums> sums;
+  std::vector<Moments> moments;
   std::vector<double> m2, m4;  // kurtosis moments
 };
 
@@ -378,22 +404,97 @@ void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buff
 }
 #undef NADIR_ADD_POINT
 
-// Mean angle to the valid 8-neighbours of every valid cell.
-void neighbour_angles(PlaneGrid& grid) {
+// Angles to the valid 8-neighbours of every valid cell: their mean (the
+// thesis' neighbour angle, shown to the operator), and the statistic the
+// neighbour test uses: each angle less what the noise of the two planes
+// explains, then the median (one odd neighbour cannot move it) or the mean.
+void neighbour_angles(PlaneGrid& grid, const TerrainParams& params) {
+  const double k = std::max(params.noise_tolerance_sigmas, 0.0);
+  const double widening_cap_deg = std::max(params.max_noise_widening_deg, 0.0);
   for (CellPlane& cell : grid.cells) {
     if (!cell.valid) continue;
-    double total = 0;
+    double total = 0, excess_total = 0;
+    double excess[8];
     int count = 0;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         if (dr == 0 && dc == 0) continue;
         const CellPlane& other = grid.at(cell.row + dr, cell.col + dc);
         if (!other.valid) continue;
-        total += angle_between_deg(cell.normal, other.normal);
+        const double angle = angle_between_deg(cell.normal, other.normal);
+        const double noise_deg =
+            std::min(k * std::hypot(cell.slope_sigma_deg, other.slope_sigma_deg), widening_cap_deg);
+        total += angle;
+        excess[count] = std::max(angle - noise_deg, 0.0);
+        excess_total += excess[count];
         ++count;
       }
     cell.valid_neighbors = count;
     cell.neighbor_angle_deg = count > 0 ? total / count : 0.0;
+    if (count == 0) {
+      cell.neighbor_test_deg = 0;
+    } else if (params.median_neighbor_angle) {
+      std::sort(excess, excess + count);
+      cell.neighbor_test_deg =
+          count % 2 ? excess[count / 2] : 0.5 * (excess[count / 2 - 1] + excess[count / 2]);
+    } else {
+      cell.neighbor_test_deg = excess_total / count;
+    }
+  }
+}
+
+Moments moments_of(const CellSums& s) {
+  Moments m;
+  if (s.n <= 0) return m;
+  m.n = double(s.n);
+  const double mx = s.s_lin[0] / m.n, my = s.s_lin[1] / m.n, mz = s.s_lin[2] / m.n;
+  m.cxx = s.s_sq[0] - m.n * mx * mx;
+  m.cyy = s.s_sq[1] - m.n * my * my;
+  m.cxy = s.s_cross[0] - m.n * mx * my;
+  m.cxz = s.s_cross[1] - m.n * mx * mz;
+  m.cyz = s.s_cross[2] - m.n * my * mz;
+  m.mx = s.ref[0] + mx, m.my = s.ref[1] + my, m.mz = s.ref[2] + mz;
+  return m;
+}
+
+// The slope test's plane of every valid cell: least squares over its own
+// points and those of the valid cells within the support radius, from the
+// cells' moments combined about their common centroid.
+void support_planes(PlaneGrid& grid, const TerrainParams& params,
+                    const std::vector<Moments>& moments) {
+  const int radius = std::clamp(params.slope_support_radius_cells, 0, 5);
+  for (CellPlane& cell : grid.cells) {
+    if (!cell.valid) continue;
+    cell.support_slope_deg = cell.slope_deg;
+    cell.support_slope_sigma_deg = cell.slope_sigma_deg;
+    if (radius == 0) continue;
+    double n = 0, sx = 0, sy = 0, sz = 0;
+    for (int dr = -radius; dr <= radius; ++dr)
+      for (int dc = -radius; dc <= radius; ++dc) {
+        const CellPlane& o = grid.at(cell.row + dr, cell.col + dc);
+        if (!o.valid) continue;
+        const Moments& m =
+            moments[std::size_t(o.row) * std::size_t(grid.cols) + std::size_t(o.col)];
+        n += m.n, sx += m.n * m.mx, sy += m.n * m.my, sz += m.n * m.mz;
+      }
+    const double mx = sx / n, my = sy / n, mz = sz / n;
+    double cxx = 0, cxy = 0, cyy = 0, cxz = 0, cyz = 0;
+    for (int dr = -radius; dr <= radius; ++dr)
+      for (int dc = -radius; dc <= radius; ++dc) {
+        const CellPlane& o = grid.at(cell.row + dr, cell.col + dc);
+        if (!o.valid) continue;
+        const Moments& m =
+            moments[std::size_t(o.row) * std::size_t(grid.cols) + std::size_t(o.col)];
+        const double dx = m.mx - mx, dy = m.my - my, dz = m.mz - mz;
+        cxx += m.cxx + m.n * dx * dx, cxy += m.cxy + m.n * dx * dy, cyy += m.cyy + m.n * dy * dy;
+        cxz += m.cxz + m.n * dx * dz, cyz += m.cyz + m.n * dy * dz;
+      }
+    const double det = cxx * cyy - cxy * cxy;
+    if (!(det > 0)) continue;
+    const double a = (cxz * cyy - cyz * cxy) / det, b = (cyz * cxx - cxz * cxy) / det;
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    cell.support_slope_deg = std::atan(std::hypot(a, b)) * kRadToDeg;
+    cell.support_slope_sigma_deg = slope_sigma_deg(grid, params, mz, cxx, cxy, cyy);
   }
 }
 
@@ -436,7 +537,7 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
   int valid = 0;
   double valid_points = 0;
   for (std::size_t i = 0; i < grid.cells.size(); ++i) {
-    solve_cell(b.sums[i], params.min_points_per_cell, grid.cells[i]);
+    solve_cell(b.sums[i], grid, params, grid.cells[i]);
     if (grid.cells[i].valid) {
       ++valid;
       valid_points += grid.cells[i].points;
@@ -444,7 +545,11 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
     }
   }
   grid.mean_points_per_cell = valid > 0 ? valid_points / valid : 0.0;
-  neighbour_angles(grid);
+  neighbour_angles(grid, params);
+  b.moments.resize(grid.cells.size());
+  for (std::size_t i = 0; i < grid.cells.size(); ++i)
+    b.moments[i] = grid.cells[i].valid ? moments_of(b.sums[i]) : Moments{};
+  support_planes(grid, params, b.moments);
   if (params.compute_kurtosis) kurtosis(cloud, grid, b);
   return grid;
 }

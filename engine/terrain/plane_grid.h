@@ -27,6 +27,19 @@ struct CellPlane {
   // when there are none (valid_neighbors == 0), which makes it unacceptable.
   double neighbor_angle_deg = 0;
   int valid_neighbors = 0;
+  // Standard deviation (degrees, per axis) of the plane's tilt that the rig's
+  // depth noise alone would give it (TerrainParams' noise model); 0 without a
+  // camera model.
+  double slope_sigma_deg = 0;
+  // The slope test's plane: fitted to the points of this cell and its valid
+  // neighbours within TerrainParams::slope_support_radius_cells (the cell
+  // alone at 0), and its tilt sigma from the noise model.
+  double support_slope_deg = 0;
+  double support_slope_sigma_deg = 0;
+  // What the neighbour test compares with the limit: each neighbour's angle
+  // less k noise sigmas of the pair (never below 0), then their median or
+  // mean (TerrainParams::median_neighbor_angle); 0 with no valid neighbour.
+  double neighbor_test_deg = 0;
   double kurtosis = 0;        // excess kurtosis of residuals; NaN when off/undefined
   double rms_residual_m = 0;  // root mean square of z residuals
   // Ground area of the cell in the camera x/y plane (square metres): the

@@ -85,7 +85,46 @@ struct UnionFind {
   }
 };
 
+CellVerdict verdict_of(const CellPlane& c, double slope_limit_deg, const TerrainParams& params) {
+  // A cell with no valid neighbour cannot be compared with its
+  // surroundings, so it is not accepted (the thesis gives it an infinite
+  // neighbour angle).
+  if (!c.valid) return CellVerdict::kNoPlane;
+  if (c.valid_neighbors == 0) return CellVerdict::kNoNeighbour;
+  const bool slope_ok = c.support_slope_deg < cell_slope_limit_deg(c, slope_limit_deg, params);
+  const bool neighbour_ok = c.neighbor_test_deg < slope_limit_deg;
+  if (slope_ok && neighbour_ok) return CellVerdict::kAcceptable;
+  if (!slope_ok && !neighbour_ok) return CellVerdict::kSlopeAndNeighbour;
+  return slope_ok ? CellVerdict::kNeighbourAngle : CellVerdict::kSlope;
+}
+
 }  // namespace
+
+double cell_slope_limit_deg(const CellPlane& c, double slope_limit_deg,
+                            const TerrainParams& params) {
+  const double widening_deg =
+      std::min(std::max(params.noise_tolerance_sigmas, 0.0) * c.support_slope_sigma_deg,
+               std::max(params.max_noise_widening_deg, 0.0));
+  return std::min(slope_limit_deg + widening_deg, params.robot_slope_limit_deg);
+}
+
+const char* cell_verdict_name(CellVerdict v) {
+  switch (v) {
+    case CellVerdict::kAcceptable:
+      return "acceptable";
+    case CellVerdict::kNoPlane:
+      return "no plane";
+    case CellVerdict::kNoNeighbour:
+      return "no valid neighbour";
+    case CellVerdict::kSlope:
+      return "slope";
+    case CellVerdict::kNeighbourAngle:
+      return "neighbour angle";
+    case CellVerdict::kSlopeAndNeighbour:
+      return "slope and neighbour angle";
+  }
+  return "unknown";
+}
 
 Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params,
                                       TraversabilityScratch& scratch) {
@@ -98,17 +137,14 @@ Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams
                               : params.robot_slope_limit_deg;
   t.slope_limit_deg = std::min(adaptive, params.robot_slope_limit_deg);
   t.acceptable.assign(n, false);
+  t.verdict.assign(n, CellVerdict::kNoPlane);
   t.safe.assign(n, SafeMoves{});
   t.region_of_cell.assign(n, -1);
   if (!shaped || n == 0) return t;
 
   for (std::size_t i = 0; i < n; ++i) {
-    const CellPlane& c = grid.cells[i];
-    // A cell with no valid neighbour cannot be compared with its
-    // surroundings, so it is not accepted (the thesis gives it an infinite
-    // neighbour angle).
-    t.acceptable[i] = c.valid && c.valid_neighbors > 0 && c.slope_deg < t.slope_limit_deg &&
-                      c.neighbor_angle_deg < t.slope_limit_deg;
+    t.verdict[i] = verdict_of(grid.cells[i], t.slope_limit_deg, params);
+    t.acceptable[i] = t.verdict[i] == CellVerdict::kAcceptable;
   }
 
   UnionFind uf(n, scratch);

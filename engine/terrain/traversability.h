@@ -2,6 +2,7 @@
 // drop-offs, and the connected regions a robot can drive through.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/terrain/plane_grid.h"
@@ -27,9 +28,23 @@ struct Region {
   std::vector<int> cells;  // ascending cell indices
 };
 
+// Why a cell is or is not acceptable: the first test it fails, in this order
+// (a cell failing both the slope and the neighbour test is kSlopeAndNeighbour).
+enum class CellVerdict : std::uint8_t {
+  kAcceptable,
+  kNoPlane,            // too few points or degenerate: no plane
+  kNoNeighbour,        // no valid 8-neighbour to compare with
+  kSlope,              // slope over its limit, neighbour angle within
+  kNeighbourAngle,     // neighbour angle over its limit, slope within
+  kSlopeAndNeighbour,  // both over
+};
+inline constexpr int kCellVerdictCount = 6;
+const char* cell_verdict_name(CellVerdict v);
+
 struct Traversability {
   double slope_limit_deg = 0;  // min(base / mean points per valid cell, robot cap)
   std::vector<bool> acceptable;
+  std::vector<CellVerdict> verdict;  // one per cell; acceptable[i] == (verdict[i] == kAcceptable)
   std::vector<SafeMoves> safe;
   std::vector<int> region_of_cell;  // index into regions, -1 = none
   std::vector<Region> regions;      // sorted by area descending
@@ -43,10 +58,17 @@ struct TraversabilityScratch {
   std::vector<int> parent, size, root_region;
 };
 
-// Acceptable: valid, slope and neighbour angle below the limit, and at least
-// one valid 8-neighbour. Edge between acceptable 4-neighbours: normals within
-// max_normal_difference_deg and border step below max_border_dropoff_m.
-// Regions: union-find over all cells; area = sum of cell area_m2.
+// The slope a cell must stay under: the grid's limit widened by
+// noise_tolerance_sigmas times the cell's support_slope_sigma_deg (at most
+// max_noise_widening_deg), never above robot_slope_limit_deg.
+double cell_slope_limit_deg(const CellPlane& cell, double grid_limit_deg,
+                            const TerrainParams& params);
+
+// Acceptable: valid, at least one valid 8-neighbour, the support plane's
+// slope below cell_slope_limit_deg and neighbor_test_deg below the grid's
+// limit (the thesis' test with the default noise and support off). Edge between acceptable
+// 4-neighbours: normals within max_normal_difference_deg and border step below
+// max_border_dropoff_m. Regions: union-find over all cells; area = sum of cell area_m2.
 Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params,
                                       TraversabilityScratch& scratch);
 Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams& params);
