@@ -4,8 +4,10 @@
 // is judged by the simulator's truth (engine/experiments/site_truth.h): the
 // footprint's true slope and step, the true horizontal cable distance beside
 // the tool's, the touch-down tilt; refusals are checked against the truly
-// safe sites in view, and view 2's cells against the true terrain. It
-// measures only: nothing here tunes the mission.
+// safe sites in view, and every cell of both views against the true terrain
+// (cell_confusion.h). It measures only: nothing here tunes the mission
+// (--params runs it with other analysis parameters, to draw the curves the
+// defaults are chosen from).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/analysis_io.h"
+#include "app/cli/cell_confusion.h"
 #include "app/cli/command_registry.h"
 #include "app/cli/mission_summary.h"
 #include "engine/experiments/site_truth.h"
@@ -38,6 +41,8 @@ struct SitesExperimentOptions {
   std::string scene = "mission_default";
   std::string seeds = "1-40";
   std::string json_out;
+  std::string params_file;   // analysis parameters (JSON); empty: the defaults
+  bool list_unsafe = false;  // print every clearly unsafe cell accepted
 };
 
 struct SeedRange {
@@ -93,6 +98,7 @@ struct SiteRow {
   bool under_cable = false;
   SafeCentres centres;
   CellConfusion cells;
+  CellConfusionTotals flat_cells;  // both views, against each cell's whole footprint
   double error_m() const { return tool_cable_m - truth.cable_distance_m; }
   bool refused() const { return outcome == "no_safe_site"; }
 };
@@ -186,7 +192,8 @@ void judge_site(const MissionModel& m, const sim::World& world, const SiteTruthR
 }
 
 // Flies one seed's mission to touch-down, a refusal or 600 s.
-Expected<SiteRow> run_seed(const SitesExperimentOptions& o, std::uint64_t seed) {
+Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams& params,
+                           std::uint64_t seed) {
   Expected<sim::World> world = build_sim_world({o.scene, seed, false});  // the truth
   if (!world) return world.error();
   auto sim = SimDevices::create({o.scene, seed, false});
@@ -195,6 +202,7 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, std::uint64_t seed) 
   ManualClock clock;
   MissionConfig config;
   config.control_period_s = 0.2;
+  config.analysis = params;
   Mission mission((*sim)->devices(), store, clock, config, /*synchronous_work=*/true);
   if (Status s = mission.open(sim_mission_info("experiment", o.scene, seed, config, **sim)); !s)
     return s.error();
@@ -220,6 +228,9 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, std::uint64_t seed) 
     r.centres = safe_centres(*world, rule, *c2);
     r.cells = cell_confusion(*world, rule, *c2);
   }
+  for (int view = 1; view <= 2; ++view)
+    if (const CaptureOutcome* c = m.capture(view))
+      r.flat_cells.add(capture_cell_confusion(*world, *c, CellTruthLimits{}, seed, view));
   return r;
 }
 
@@ -241,20 +252,22 @@ std::string refusal_text(const SiteRow& r) {
 void print_header() {
   std::printf(
       "seed  outcome       site_x_m  site_y_m  safe  slope_deg  step_m  cable_m  tool_m  "
-      "error_m  tilt_deg  under_cable  refusal\n");
+      "error_m  tilt_deg  under_cable  flat_rej%%  no_pts%%  unsafe_acc  refusal\n");
 }
 
 void print_row(const SiteRow& r) {
   const bool c = r.chosen;
   std::printf(
-      "%4llu  %-12s  %8s  %8s  %-4s  %9s  %6s  %7s  %6s  %7s  %8s  %-11s  %s\n",
+      "%4llu  %-12s  %8s  %8s  %-4s  %9s  %6s  %7s  %6s  %7s  %8s  %-11s  %9.1f  %7.1f  %10d  "
+      "%s\n",
       (unsigned long long)r.seed, r.outcome.c_str(), num(r.x_m).c_str(), num(r.y_m).c_str(),
       c ? (r.truth.safe ? "yes" : "no") : "-", num(r.truth.slope_deg, "%.1f").c_str(),
       num(r.truth.step_m).c_str(),
       c && std::isinf(r.truth.cable_distance_m) ? "none" : num(r.truth.cable_distance_m).c_str(),
       c && std::isinf(r.tool_cable_m) ? "none" : num(r.tool_cable_m).c_str(),
       num(r.error_m(), "%+.3f").c_str(), num(r.tilt_deg, "%.1f").c_str(),
-      c ? (r.under_cable ? "yes" : "no") : "-", refusal_text(r).c_str());
+      c ? (r.under_cable ? "yes" : "no") : "-", r.flat_cells.flat_rejected_percent(),
+      r.flat_cells.without_points_percent(), r.flat_cells.unsafe_accepted, refusal_text(r).c_str());
 }
 
 struct Totals {
@@ -267,6 +280,7 @@ struct Totals {
   double largest_over_m = kNaN;  // max_error_m when positive (an over-estimate)
   int over_estimates = 0;
   CellConfusion cells;
+  CellConfusionTotals flat_cells;
 };
 
 void add_refusal(const SiteRow& r, Totals* t) {
@@ -309,6 +323,7 @@ Totals totals_of(const std::vector<SiteRow>& rows) {
     add_refusal(r, &t);
     add_cable_error(r, &t);
     t.cells.add(r.cells);
+    t.flat_cells.add(r.flat_cells);
   }
   summarise_errors(&t);
   return t;
@@ -334,7 +349,49 @@ void print_confusion(const CellConfusion& c) {
               c.unacceptable_not);
 }
 
-void print_totals(const Totals& t, const SiteTruthRule& rule) {
+// Issue 11's measures over every cell of both views.
+void print_flat_cells(const CellConfusionTotals& f, bool list_unsafe) {
+  const CellTruthLimits lim;
+  std::printf(
+      "cells of both views (truth over each cell's footprint; flat: true slope <= the "
+      "analysis' limit and residual <= %.2f m; clearly unsafe: slope > %.0f deg or residual > "
+      "%.2f m):\n",
+      lim.flat_step_m, lim.unsafe_slope_deg, lim.unsafe_step_m);
+  std::printf("  truly flat cells with points judged unacceptable: %d of %d (%.1f%%)\n",
+              f.flat_rejected, f.flat_with_points, f.flat_rejected_percent());
+  std::printf("  cells without points: %d of %d (%.1f%% of the analysed area); truly flat: %d\n",
+              f.cells_without_points, f.cells, f.without_points_percent(),
+              f.flat - f.flat_with_points);
+  std::printf("  clearly unsafe cells judged acceptable: %d (of %d with points)\n",
+              f.unsafe_accepted, f.unsafe_with_points);
+  const auto pct = [&](int n) { return f.flat_rejected ? 100.0 * n / f.flat_rejected : 0.0; };
+  std::printf("  flat rejections by the test that failed:");
+  for (int k = 1; k < kCellVerdictCount; ++k)
+    std::printf("%s %s %d (%.0f%%)", k > 1 ? "," : "", cell_verdict_name(CellVerdict(k)),
+                f.flat_rejected_by[std::size_t(k)], pct(f.flat_rejected_by[std::size_t(k)]));
+  std::printf(
+      "\n  ... and where (overlapping): under %.0f points %d (%.0f%%), beside a cell "
+      "without points or the image edge %d (%.0f%%), within %.2f m of a cable %d (%.0f%%)\n",
+      lim.partial_points, f.rejected_partial, pct(f.rejected_partial), f.rejected_beside_empty,
+      pct(f.rejected_beside_empty), lim.near_cable_m, f.rejected_near_cable,
+      pct(f.rejected_near_cable));
+  std::printf(
+      "  level cells (true slope < 1 deg), measured slope: median %s, p90 %s deg; over the "
+      "noise model's sigma: median %s, p90 %s (independent noise: 1.18, 2.15)\n",
+      num(percentile(f.level_slope_deg, 0.5), "%.2f").c_str(),
+      num(percentile(f.level_slope_deg, 0.9), "%.2f").c_str(),
+      num(percentile(f.level_slope_over_sigma, 0.5), "%.2f").c_str(),
+      num(percentile(f.level_slope_over_sigma, 0.9), "%.2f").c_str());
+  if (!list_unsafe) return;
+  for (const UnsafeAccepted& u : f.unsafe)
+    std::printf(
+        "  unsafe accepted: seed %llu view %d cell (%d, %d) %d points, true slope %.1f deg "
+        "step %.3f m, measured slope %.1f deg\n",
+        (unsigned long long)u.seed, u.view, u.row, u.col, u.points, u.true_slope_deg, u.true_step_m,
+        u.slope_deg);
+}
+
+void print_totals(const Totals& t, const SiteTruthRule& rule, bool list_unsafe) {
   std::printf("\nmissions: %d\nsites chosen: %d\n", t.missions, t.chosen);
   std::printf("truly safe sites: %d of %d chosen (%.1f%%)\n", t.safe, t.chosen,
               t.chosen ? 100.0 * t.safe / t.chosen : 0.0);
@@ -346,6 +403,7 @@ void print_totals(const Totals& t, const SiteTruthRule& rule) {
       t.refusals, t.correct_refusals, t.false_in_view, t.false_analysed);
   print_cable_error(t);
   print_confusion(t.cells);
+  print_flat_cells(t.flat_cells, list_unsafe);
 }
 
 // Infinity and unknowns as null.
@@ -356,6 +414,25 @@ nlohmann::json confusion_json(const CellConfusion& c) {
           {"acceptable_not_traversable", c.acceptable_not},
           {"unacceptable_truly_traversable", c.unacceptable_traversable},
           {"unacceptable_not_traversable", c.unacceptable_not}};
+}
+
+nlohmann::json flat_cells_json(const CellConfusionTotals& f) {
+  nlohmann::json by = nlohmann::json::object();
+  for (int k = 1; k < kCellVerdictCount; ++k)
+    by[cell_verdict_name(CellVerdict(k))] = f.flat_rejected_by[std::size_t(k)];
+  return {{"cells", f.cells},
+          {"cells_without_points", f.cells_without_points},
+          {"cells_without_points_percent", f.without_points_percent()},
+          {"truly_flat", f.flat},
+          {"truly_flat_with_points", f.flat_with_points},
+          {"truly_flat_rejected", f.flat_rejected},
+          {"truly_flat_rejected_percent", f.flat_rejected_percent()},
+          {"flat_rejected_by_test", by},
+          {"flat_rejected_under_300_points", f.rejected_partial},
+          {"flat_rejected_beside_empty_or_edge", f.rejected_beside_empty},
+          {"flat_rejected_near_cable", f.rejected_near_cable},
+          {"clearly_unsafe_with_points", f.unsafe_with_points},
+          {"clearly_unsafe_accepted", f.unsafe_accepted}};
 }
 
 nlohmann::json row_json(const SiteRow& r) {
@@ -386,7 +463,8 @@ nlohmann::json row_json(const SiteRow& r) {
           {"safe_centres_in_view", r.centres.safe_in_view},
           {"candidate_centres_analysed", r.centres.analysed},
           {"safe_centres_analysed", r.centres.safe_analysed},
-          {"cells", confusion_json(r.cells)}};
+          {"cells", confusion_json(r.cells)},
+          {"cells_both_views", flat_cells_json(r.flat_cells)}};
 }
 
 nlohmann::json totals_json(const Totals& t) {
@@ -407,7 +485,8 @@ nlohmann::json totals_json(const Totals& t) {
           {"cable_largest_over_estimate_m", finite_or_null(t.largest_over_m)},
           {"cable_over_estimates", t.over_estimates},
           {"tool_saw_no_cable", t.tool_saw_no_cable},
-          {"cells", confusion_json(t.cells)}};
+          {"cells", confusion_json(t.cells)},
+          {"cells_both_views", flat_cells_json(t.flat_cells)}};
 }
 
 nlohmann::json rule_json(const SiteTruthRule& rule) {
@@ -424,6 +503,12 @@ int run_sites_experiment(const SitesExperimentOptions& o) {
   Expected<sim::World> world = build_sim_world({o.scene, seeds->first, false});
   if (!world) return fail_bad_input(world.error().message);
   const SiteTruthRule rule = site_truth_rule_for_robot(*world);
+  AnalysisParams params;
+  if (!o.params_file.empty()) {
+    Expected<AnalysisParams> loaded = load_analysis_params(o.params_file);
+    if (!loaded) return fail_bad_input(loaded.error().message);
+    params = *loaded;
+  }
   std::vector<SiteRow> rows;
   print_header();
   for (std::uint64_t seed = seeds->first; seed <= seeds->last; ++seed) {
@@ -431,22 +516,21 @@ int run_sites_experiment(const SitesExperimentOptions& o) {
                  (unsigned long long)(seed - seeds->first + 1),
                  (unsigned long long)(seeds->last - seeds->first + 1), o.scene.c_str(),
                  (unsigned long long)seed);
-    auto r = run_seed(o, seed);
+    auto r = run_seed(o, params, seed);
     if (!r) return fail_bad_input(r.error().message);
     print_row(*r);
     std::fflush(stdout);
     rows.push_back(std::move(r).value());
   }
   const Totals t = totals_of(rows);
-  print_totals(t, rule);
+  print_totals(t, rule, o.list_unsafe);
   if (o.json_out.empty()) return kExitOk;
   nlohmann::json missions = nlohmann::json::array();
   for (const SiteRow& r : rows) missions.push_back(row_json(r));
-  const nlohmann::json j = {{"scene", o.scene},
-                            {"seeds", {seeds->first, seeds->last}},
-                            {"rule", rule_json(rule)},
-                            {"missions", missions},
-                            {"totals", totals_json(t)}};
+  const nlohmann::json j = {
+      {"scene", o.scene},        {"seeds", {seeds->first, seeds->last}},
+      {"rule", rule_json(rule)}, {"analysis", analysis_params_to_json(params)},
+      {"missions", missions},    {"totals", totals_json(t)}};
   if (Status s = write_json(o.json_out, j); !s) return fail_bad_input(s.error().message);
   return kExitOk;
 }
@@ -456,10 +540,16 @@ const RegisterCommand kExperimentSites{
     "Is the site a headless mission chooses truly safe for the robot (simulator's truth)?",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<SitesExperimentOptions>();
-      sub.add_option("--scene", o->scene, "scene name in assets/scenes or a JSON file")
+      sub.add_option("--scene", o->scene,
+                     "scene name in assets/scenes (mission_default, pallet_site, crossing_cables, "
+                     "cable_parallel, flat_no_cables, ground_cable) or a JSON file")
           ->capture_default_str();
       sub.add_option("--seeds", o->seeds, "simulator seeds: N or A-B")->capture_default_str();
       sub.add_option("--json", o->json_out, "write the missions and totals as JSON");
+      sub.add_option("--params", o->params_file,
+                     "analysis parameters (JSON, as ~/.config/nadir/analysis.json)");
+      sub.add_flag("--list-unsafe", o->list_unsafe,
+                   "print every clearly unsafe cell judged acceptable");
       return [o] { return run_sites_experiment(*o); };
     }};
 

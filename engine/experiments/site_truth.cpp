@@ -95,6 +95,34 @@ SiteTruth terrain_truth(const sim::World& world, double x_m, double y_m,
   return t;
 }
 
+SiteTruth quad_terrain_truth(const sim::World& world, const GroundQuad& q,
+                             const SiteTruthRule& rule) {
+  SiteTruth t;
+  t.cable_distance_m = std::numeric_limits<double>::infinity();
+  const double sample_m = rule.sample_m > 0 ? rule.sample_m : SiteTruthRule{}.sample_m;
+  double longest_m = 0;
+  for (std::size_t k = 0; k < 4; ++k)
+    longest_m =
+        std::max(longest_m, std::hypot(q[(k + 1) % 4][0] - q[k][0], q[(k + 1) % 4][1] - q[k][1]));
+  if (!world.terrain || !std::isfinite(longest_m)) return t;
+  // Samples on a bilinear (s, u) lattice, offsets from the first corner.
+  const int n = std::clamp(int(std::ceil(longest_m / sample_m)), 1, 1000);
+  std::vector<DiscSample> samples;
+  samples.reserve(std::size_t(n + 1) * std::size_t(n + 1));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double s = double(j) / n, u = double(i) / n;
+      double p[2];
+      for (int d = 0; d < 2; ++d)
+        p[d] = (1 - s) * (1 - u) * q[0][std::size_t(d)] + s * (1 - u) * q[1][std::size_t(d)] +
+               s * u * q[2][std::size_t(d)] + (1 - s) * u * q[3][std::size_t(d)];
+      samples.push_back({p[0] - q[0][0], p[1] - q[0][1], world.terrain->height_m(p[0], p[1])});
+    }
+  fit_plane(samples, &t);
+  t.safe = t.slope_deg <= rule.max_slope_deg && t.step_m <= rule.max_step_m;
+  return t;
+}
+
 SiteTruth site_truth(const sim::World& world, double x_m, double y_m, const SiteTruthRule& rule) {
   SiteTruth t = terrain_truth(world, x_m, y_m, rule);
   t.cable_distance_m = horizontal_cable_distance_m(world, x_m, y_m);

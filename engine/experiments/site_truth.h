@@ -6,6 +6,8 @@
 // judge a site by it (never the mission itself).
 #pragma once
 
+#include <array>
+
 #include "engine/sim/world.h"
 
 namespace nadir {
@@ -41,6 +43,14 @@ SiteTruth site_truth(const sim::World& world, double x_m, double y_m, const Site
 // The terrain part alone (slope and step; cable_distance_m = infinity, safe
 // judged on slope and step): a grid cell's own ground.
 SiteTruth terrain_truth(const sim::World& world, double x_m, double y_m, const SiteTruthRule& rule);
+
+// The terrain over a ground quadrilateral (world east/north corners in order
+// around it; a grid cell's whole footprint, not only its inscribed disc):
+// heights sampled about every rule.sample_m over it, bilinearly between the
+// corners. cable_distance_m = infinity, safe judged on slope and step.
+using GroundQuad = std::array<std::array<double, 2>, 4>;
+SiteTruth quad_terrain_truth(const sim::World& world, const GroundQuad& corners_m,
+                             const SiteTruthRule& rule);
 
 // Horizontal distance from (x_m, y_m) to the nearest elevated cable's
 // vertical projection; infinity when the world has none.
