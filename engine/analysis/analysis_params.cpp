@@ -14,8 +14,10 @@
 namespace nadir {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TerrainParams, grid_rows, grid_cols, min_points_per_cell,
-                                   density_limit_base, robot_slope_limit_deg,
-                                   max_normal_difference_deg, median_neighbor_angle,
+                                   density_limit_base, robot_slope_limit_deg, stereo_baseline_m,
+                                   disparity_sigma_px, noise_tolerance_sigmas,
+                                   max_noise_widening_deg, slope_support_radius_cells,
+                                   median_neighbor_angle, max_normal_difference_deg,
                                    max_border_dropoff_m, compute_kurtosis)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobel_threshold,
                                    theta_bins, rho_bins, min_votes, primary_ratio, secondary_ratio,
@@ -26,7 +28,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobe
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableMatchParams, expected_rotation_deg, tolerance_deg)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SiteParams, robot_length_m, robot_width_m, margin_m, sway_deg,
                                    room_on_acceptable_cells, max_cell_slope_deg, min_disc_coverage,
-                                   max_tilt_deg, max_step_m, step_quantile, min_disc_points,
+                                   max_tilt_deg, max_step_m, step_bin_m, min_disc_points,
                                    cable_clearance_m)
 
 namespace {
@@ -120,6 +122,11 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.integer("terrain.min_points_per_cell", t.min_points_per_cell, 3, 1000000);
   r.real("terrain.density_limit_base", t.density_limit_base, 0, 1e6, true);
   r.real("terrain.robot_slope_limit_deg", t.robot_slope_limit_deg, 0, 89.9, true);
+  r.real("terrain.stereo_baseline_m", t.stereo_baseline_m, 0, 100);
+  r.real("terrain.disparity_sigma_px", t.disparity_sigma_px, 0, 100);
+  r.real("terrain.noise_tolerance_sigmas", t.noise_tolerance_sigmas, 0, 100);
+  r.real("terrain.max_noise_widening_deg", t.max_noise_widening_deg, 0, 90);
+  r.integer("terrain.slope_support_radius_cells", t.slope_support_radius_cells, 0, 5);
   r.real("terrain.max_normal_difference_deg", t.max_normal_difference_deg, 0, 180);
   r.real("terrain.max_border_dropoff_m", t.max_border_dropoff_m, 0, 100, true);
   const CableParams& c = p.cables;
@@ -162,7 +169,7 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.real("site.min_disc_coverage", s.min_disc_coverage, 0, 1);
   r.real("site.max_tilt_deg", s.max_tilt_deg, 0, 45, true);
   r.real("site.max_step_m", s.max_step_m, 0, 1, true);
-  r.real("site.step_quantile", s.step_quantile, 0.5, 1);
+  r.real("site.step_bin_m", s.step_bin_m, 0.005, 1, true);
   r.integer("site.min_disc_points", s.min_disc_points, 3, 10000000);
   r.real("site.cable_clearance_m", s.cable_clearance_m, 0, 10);
   return r.status();

@@ -44,8 +44,7 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   const std::vector<GroundPoint> hazards = cable_hazards(result.cable_grounds);
   // The footprint's disc is fitted to the ground's points, not the cables'.
   const PointCloud& ground = result.cable_points > 0 ? ws.ground : cloud;
-  result.site =
-      recommend_site({result.grid, result.traversability, ground, hazards, params.site});
+  result.site = recommend_site({result.grid, result.traversability, ground, hazards, params.site});
   result.timings.site_ms = step.elapsed_ms();
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;

@@ -48,8 +48,8 @@ void for_each_point_in_disc(const PointCloud& cloud, const PlaneGrid& grid,
 }  // namespace
 
 GroundDiscFit fit_ground_disc(const PointCloud& cloud, const PlaneGrid& grid,
-                              const CellPointIndex& index, double x_m, double y_m,
-                              double radius_m, double step_quantile) {
+                              const CellPointIndex& index, double x_m, double y_m, double radius_m,
+                              double step_bin_m) {
   // Sums about the disc centre and the first point's depth keep the normal
   // equations well conditioned.
   GroundDiscFit fit;
@@ -69,16 +69,22 @@ GroundDiscFit fit_ground_disc(const PointCloud& cloud, const PlaneGrid& grid,
   if (!abc.allFinite()) return fit;
   fit.fitted = true;
   fit.tilt_deg = std::atan(std::hypot(abc[0], abc[1])) * 180 / M_PI;
-  std::vector<double> residuals;
-  residuals.reserve(std::size_t(fit.points));
+  // Signed residuals by square bin of the disc's bounding square.
+  const double bin = std::max(step_bin_m, 1e-3);
+  const int side = std::max(1, int(std::ceil(2 * radius_m / bin)));
+  std::vector<std::vector<float>> bins(std::size_t(side) * std::size_t(side));
   for_each_point_in_disc(cloud, grid, index, x_m, y_m, radius_m, [&](const CloudPoint& p) {
-    residuals.push_back(
-        std::abs(p.z_m - z0 - (abc[0] * (p.x_m - x_m) + abc[1] * (p.y_m - y_m) + abc[2])));
+    const int bx = std::clamp(int((p.x_m - x_m + radius_m) / bin), 0, side - 1);
+    const int by = std::clamp(int((p.y_m - y_m + radius_m) / bin), 0, side - 1);
+    bins[std::size_t(by) * std::size_t(side) + std::size_t(bx)].push_back(
+        float(p.z_m - z0 - (abc[0] * (p.x_m - x_m) + abc[1] * (p.y_m - y_m) + abc[2])));
   });
-  const double q = std::clamp(step_quantile, 0.0, 1.0);
-  const auto nth = residuals.begin() + std::ptrdiff_t(q * double(residuals.size() - 1) + 0.5);
-  std::nth_element(residuals.begin(), nth, residuals.end());
-  fit.step_m = *nth;
+  for (std::vector<float>& b : bins) {
+    if (int(b.size()) < kMinBinPoints) continue;
+    const auto mid = b.begin() + std::ptrdiff_t(b.size() / 2);
+    std::nth_element(b.begin(), mid, b.end());
+    fit.step_m = std::max(fit.step_m, std::abs(double(*mid)));
+  }
   return fit;
 }
 

@@ -26,16 +26,23 @@ class CellPointIndex {
 struct GroundDiscFit {
   int points = 0;       // cloud points in the disc
   double tilt_deg = 0;  // angle of the fitted plane's normal from the camera axis
-  double step_m = 0;    // the requested quantile of |z residual| from that plane
+  // The largest |median z residual| from that plane over the disc's square
+  // bins (step_bin_m wide) holding at least kMinBinPoints points: stereo's
+  // depth noise (sd about 1.7 cm at 2.5 m on the default rig, so that 1 %
+  // of a flat disc's points stand 4.5 cm off) averages out over a bin,
+  // while a step or a bump as wide as a bin stays.
+  double step_m = 0;
   bool fitted = false;  // at least 3 points, not all on a line
 };
+
+inline constexpr int kMinBinPoints = 8;
 
 // The least-squares plane z = a x + b y + c (camera frame) through the
 // points whose x/y lie within radius_m of (x_m, y_m). The disc's cells are
 // found from the cells' point bounding boxes, so points outside every cell's
 // box cannot be missed.
 GroundDiscFit fit_ground_disc(const PointCloud& cloud, const PlaneGrid& grid,
-                              const CellPointIndex& index, double x_m, double y_m,
-                              double radius_m, double step_quantile);
+                              const CellPointIndex& index, double x_m, double y_m, double radius_m,
+                              double step_bin_m);
 
 }  // namespace nadir

@@ -180,7 +180,7 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
   const Point2 centre = cell_centre(in.grid, cell);
   const SiteParams& p = in.params;
   a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
-                             p.step_quantile);
+                             p.step_bin_m);
   if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
     a.failures.push_back(text("%d points under the footprint (at least %d needed)",
                               a.ground.points, p.min_disc_points));

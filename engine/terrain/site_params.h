@@ -27,13 +27,14 @@ struct SiteParams {
   double max_cell_slope_deg = 90;
   double min_disc_coverage = 0.75;
   // The ground under the footprint: the plane fitted to every point in the
-  // footprint's disc may tilt this much, and the points may stand this far
-  // off it (the step_quantile of |residual|, so that a few stereo outliers
-  // do not veto a flat site, while a step under a tenth of the disc still
-  // does). 10 deg and 0.04 m are the limits a touchdown is judged by.
+  // footprint's disc may tilt this much, and the ground may stand this far
+  // off it, measured on the median of each step_bin_m square of the disc
+  // (GroundDiscFit::step_m: stereo noise does not veto a flat site, a step
+  // as wide as a bin does). 10 deg and 0.04 m are the limits a touchdown is
+  // judged by. Smaller bins see narrower steps and more noise.
   double max_tilt_deg = 10;
   double max_step_m = 0.04;
-  double step_quantile = 0.99;
+  double step_bin_m = 0.05;  // see GroundDiscFit::step_m
   // A disc with fewer points than this says nothing about the ground.
   int min_disc_points = 200;
   // The horizontal distance kept between the site centre and the vertical

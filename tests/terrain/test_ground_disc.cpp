@@ -11,10 +11,10 @@ namespace nadir {
 namespace {
 
 GroundDiscFit fit(const testing::SyntheticScene& scene, double x, double y, double r,
-                  double quantile = 0.99) {
+                  double bin_m = 0.05) {
   const PointCloud cloud = testing::make_synthetic_cloud(scene);
   const PlaneGrid grid = fit_plane_grid(cloud, TerrainParams{});
-  return fit_ground_disc(cloud, grid, CellPointIndex(cloud, grid), x, y, r, quantile);
+  return fit_ground_disc(cloud, grid, CellPointIndex(cloud, grid), x, y, r, bin_m);
 }
 
 TEST(GroundDisc, FlatAndTiltedGround) {
@@ -51,10 +51,23 @@ TEST(GroundDisc, AStepUnderTheDiscShowsInTheResiduals) {
   EXPECT_LT(clear.step_m, 0.002);
 }
 
+// Depth noise of the default rig at its altitude (sd 1.7 cm): 1 % of a
+// flat disc's points stand 4.5 cm off, but each 5 cm bin's median within a
+// few millimetres; a 6 cm step still shows.
+TEST(GroundDisc, NoiseAveragesOutAStepDoesNot) {
+  testing::SyntheticScene scene;
+  scene.z_noise_m = 0.017;
+  const GroundDiscFit flat = fit(scene, 0, 0, 0.3);
+  ASSERT_TRUE(flat.fitted);
+  EXPECT_LT(flat.step_m, 0.015);
+  scene.ground_height_m = testing::platform(0.0, -5, 5, 5, 0.06);
+  EXPECT_GT(fit(scene, 0, 0, 0.3).step_m, 0.025);
+}
+
 TEST(GroundDisc, NoPointsNoFit) {
   const PointCloud empty;
   const PlaneGrid grid = fit_plane_grid(empty, TerrainParams{});
-  const GroundDiscFit f = fit_ground_disc(empty, grid, CellPointIndex(empty, grid), 0, 0, 1, 0.99);
+  const GroundDiscFit f = fit_ground_disc(empty, grid, CellPointIndex(empty, grid), 0, 0, 1, 0.05);
   EXPECT_FALSE(f.fitted);
   EXPECT_EQ(f.points, 0);
 }
