@@ -165,7 +165,7 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.real("site.robot_width_m", s.robot_width_m, 0, 10, true);
   r.real("site.margin_m", s.margin_m, 0, 5);
   r.real("site.sway_deg", s.sway_deg, 0, 30);
-  r.real("site.max_cell_slope_deg", s.max_cell_slope_deg, 0, 89.9, true);
+  r.real("site.max_cell_slope_deg", s.max_cell_slope_deg, 0, 90, true);
   r.real("site.min_disc_coverage", s.min_disc_coverage, 0, 1);
   r.real("site.max_tilt_deg", s.max_tilt_deg, 0, 45, true);
   r.real("site.max_step_m", s.max_step_m, 0, 1, true);

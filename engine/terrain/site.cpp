@@ -47,7 +47,8 @@ Point2 ground_xy(const PlaneGrid& grid, const CellPlane& cell, double row_px, do
 }
 
 Point2 cell_centre(const PlaneGrid& grid, const CellPlane& cell) {
-  return ground_xy(grid, cell, 0.5 * (cell.row0 + cell.row1 - 1), 0.5 * (cell.col0 + cell.col1 - 1));
+  return ground_xy(grid, cell, 0.5 * (cell.row0 + cell.row1 - 1),
+                   0.5 * (cell.col0 + cell.col1 - 1));
 }
 
 // Edge `dir` (0 right, 1 down, 2 left, 3 up) of a cell as a ground segment
@@ -99,33 +100,65 @@ bool inputs_match(const SiteInputs& in) {
   return true;
 }
 
+// Cells never seen: without points and joined to the grid's edge through
+// such cells (beyond both views on the fused map's canvas). A hole inside
+// what was seen (a box's stereo shadow) is not among them.
+std::vector<char> unseen_cells(const PlaneGrid& grid) {
+  std::vector<char> unseen(grid.cells.size(), 0);
+  std::vector<int> stack;
+  const auto push = [&](int r, int c) {
+    if (r < 0 || c < 0 || r >= grid.rows || c >= grid.cols) return;
+    const std::size_t i = std::size_t(r * grid.cols + c);
+    if (unseen[i] || grid.cells[i].points > 0) return;
+    unseen[i] = 1;
+    stack.push_back(int(i));
+  };
+  for (int r = 0; r < grid.rows; ++r) push(r, 0), push(r, grid.cols - 1);
+  for (int c = 0; c < grid.cols; ++c) push(0, c), push(grid.rows - 1, c);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int r = i / grid.cols, c = i % grid.cols;
+    push(r + 1, c), push(r - 1, c), push(r, c + 1), push(r, c - 1);
+  }
+  return unseen;
+}
+
 // Whether a cell counts as ground the footprint may cover: a cell of the
-// region (SiteParams::room_on_acceptable_cells), or else any cell but a
-// steep one (over max_cell_slope_deg: a block's side, a cable no view
-// detected); holes and the image edge are then judged by the disc's
-// coverage, and the ground by the plane over the whole disc.
-bool room_cell(const SiteInputs& in, int r, int c, int region) {
+// region (SiteParams::room_on_acceptable_cells), or else any seen cell but
+// a steep one (over max_cell_slope_deg: a block's side, a cable no view
+// detected); holes are then judged by the disc's coverage, and the ground by
+// the plane over the whole disc and its steps.
+bool room_cell(const SiteInputs& in, const std::vector<char>& unseen, int r, int c, int region) {
   const bool in_grid = r >= 0 && c >= 0 && r < in.grid.rows && c < in.grid.cols;
   const std::size_t i = in_grid ? std::size_t(r * in.grid.cols + c) : 0;
   if (in.params.room_on_acceptable_cells)
     return in_grid && in.traversability.region_of_cell[i] == region;
-  if (!in_grid) return false;  // beyond the image edge: never seen
+  if (!in_grid || unseen[i]) return false;  // beyond the image edge: never seen
   const CellPlane& cell = in.grid.cells[i];
-  return cell.valid && cell.slope_deg <= in.params.max_cell_slope_deg;
+  return !cell.valid || cell.slope_deg <= in.params.max_cell_slope_deg;
 }
 
 // Obstacles as ground segments: the border of the ground the footprint may
 // cover (towards any other cell or beyond the image edge) and every drop-off.
+// A border between two cells without a plane has no ground position; the
+// disc's coverage judges it.
 std::vector<Segment> region_obstacles(const SiteInputs& in, int region) {
   static constexpr int kDr[4] = {0, 1, 0, -1}, kDc[4] = {1, 0, -1, 0};
   const PlaneGrid& grid = in.grid;
   const Traversability& t = in.traversability;
+  const std::vector<char> unseen = unseen_cells(grid);
   std::vector<Segment> obstacles;
   for (const CellPlane& cell : grid.cells) {
-    if (!room_cell(in, cell.row, cell.col, region)) continue;
-    for (int dir = 0; dir < 4; ++dir)
-      if (!room_cell(in, cell.row + kDr[dir], cell.col + kDc[dir], region))
+    if (!room_cell(in, unseen, cell.row, cell.col, region)) continue;
+    for (int dir = 0; dir < 4; ++dir) {
+      const int r = cell.row + kDr[dir], c = cell.col + kDc[dir];
+      if (room_cell(in, unseen, r, c, region)) continue;
+      if (cell.valid || !grid.has_camera)
         obstacles.push_back(cell_edge(grid, cell, dir));
+      else if (r >= 0 && c >= 0 && r < grid.rows && c < grid.cols && grid.at(r, c).valid)
+        obstacles.push_back(cell_edge(grid, grid.at(r, c), (dir + 2) % 4));
+    }
   }
   const std::size_t n = grid.cells.size();
   for (const DropOff& d : t.dropoffs) {
@@ -139,9 +172,22 @@ std::vector<Segment> region_obstacles(const SiteInputs& in, int region) {
   return obstacles;
 }
 
+// The cells a site may be centred on: the largest region's
+// (SiteParams::room_on_acceptable_cells), or else every cell with a plane
+// that the footprint may cover, the disc's ground then judging it.
+std::vector<int> candidate_cells(const SiteInputs& in, int region) {
+  if (in.params.room_on_acceptable_cells)
+    return in.traversability.regions[std::size_t(region)].cells;
+  std::vector<int> cells;
+  for (const CellPlane& c : in.grid.cells)
+    if (c.valid && c.slope_deg <= in.params.max_cell_slope_deg)
+      cells.push_back(c.row * in.grid.cols + c.col);
+  return cells;
+}
+
 // The distances of a region cell, without the ground under it.
-SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& obstacles,
-                            int region, int idx) {
+SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& obstacles, int region,
+                            int idx) {
   const CellPlane& cell = in.grid.cells[std::size_t(idx)];
   SiteAssessment a;
   a.row = cell.row;
@@ -153,8 +199,8 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   a.boundary_m = std::sqrt(d2);
   d2 = std::numeric_limits<double>::infinity();
   for (const GroundPoint& h : in.hazards)
-    d2 = std::min(d2, (centre[0] - h.x_m) * (centre[0] - h.x_m) +
-                          (centre[1] - h.y_m) * (centre[1] - h.y_m));
+    d2 = std::min(
+        d2, (centre[0] - h.x_m) * (centre[0] - h.x_m) + (centre[1] - h.y_m) * (centre[1] - h.y_m));
   a.hazard_m = std::sqrt(d2);
   a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
   if (a.boundary_m < a.footprint_radius_m)
@@ -182,8 +228,8 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
   a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
                              p.step_bin_m);
   if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
-    a.failures.push_back(text("%d points under the footprint (at least %d needed)",
-                              a.ground.points, p.min_disc_points));
+    a.failures.push_back(text("%d points under the footprint (at least %d needed)", a.ground.points,
+                              p.min_disc_points));
     return;
   }
   const double coverage = disc_coverage(in.grid, cell, a.footprint_radius_m, a.ground.points);
@@ -223,12 +269,14 @@ std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& a
     most_room = std::max(most_room, c.a.boundary_m);
   }
   if (roomy == 0)
-    return text("no place in the largest traversable region has room for the robot (%.2f m all "
-                "round; at most %.2f m)",
-                all.front().a.footprint_radius_m, most_room);
-  return text("of the largest traversable region's %zu cells, %d have room for the robot and %d "
-              "are %.2f m from cables, none both",
-              all.size(), roomy, clear, in.params.cable_clearance_m);
+    return text(
+        "no place in the largest traversable region has room for the robot (%.2f m all "
+        "round; at most %.2f m)",
+        all.front().a.footprint_radius_m, most_room);
+  return text(
+      "of the largest traversable region's %zu cells, %d have room for the robot and %d "
+      "are %.2f m from cables, none both",
+      all.size(), roomy, clear, in.params.cable_clearance_m);
 }
 
 }  // namespace
@@ -243,8 +291,13 @@ SiteAssessment assess_site(const SiteInputs& in, int row, int col) {
   }
   const int idx = row * in.grid.cols + col;
   const int region = in.traversability.region_of_cell[std::size_t(idx)];
-  if (region < 0 || std::size_t(region) >= in.traversability.regions.size()) {
+  if (in.params.room_on_acceptable_cells &&
+      (region < 0 || std::size_t(region) >= in.traversability.regions.size())) {
     a.failures.push_back("the cell is not traversable");
+    return a;
+  }
+  if (!in.grid.cells[std::size_t(idx)].valid) {
+    a.failures.push_back("stereo saw too little of the cell for a ground plane");
     return a;
   }
   a = measure_room(in, region_obstacles(in, region), region, idx);
@@ -267,8 +320,8 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
   }
   const std::vector<Segment> obstacles = region_obstacles(in, region);
   std::vector<Candidate> all, roomy;
-  for (int idx : t.regions[std::size_t(region)].cells) {
-    Candidate c{measure_room(in, obstacles, region, idx),
+  for (int idx : candidate_cells(in, region)) {
+    Candidate c{measure_room(in, obstacles, t.region_of_cell[std::size_t(idx)], idx),
                 centre_px2(in.grid, in.grid.cells[std::size_t(idx)])};
     (c.a.safe() ? roomy : all).push_back(c);
   }
@@ -290,10 +343,9 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     while (last < roomy.size() &&
            roomy[last].a.clearance_m() >= roomy[first].a.clearance_m() - kTieM)
       ++last;
-    std::stable_sort(roomy.begin() + std::ptrdiff_t(first), roomy.begin() + std::ptrdiff_t(last),
-                     [](const Candidate& x, const Candidate& y) {
-                       return x.centre_px2 < y.centre_px2;
-                     });
+    std::stable_sort(
+        roomy.begin() + std::ptrdiff_t(first), roomy.begin() + std::ptrdiff_t(last),
+        [](const Candidate& x, const Candidate& y) { return x.centre_px2 < y.centre_px2; });
     for (std::size_t k = first; k < last; ++k) {
       SiteAssessment& a = roomy[k].a;
       judge_ground(in, index, a);
@@ -312,10 +364,11 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     }
     first = last;
   }
-  site.reason = text("%zu places in the largest traversable region fit the robot, but not the "
-                     "ground under them (%d too little seen, %d tilted, %d not level); with the "
-                     "most room: ",
-                     roomy.size(), unseen, tilted, stepped) +
+  site.reason = text(
+                    "%zu places in the largest traversable region fit the robot, but not the "
+                    "ground under them (%d too little seen, %d tilted, %d not level); with the "
+                    "most room: ",
+                    roomy.size(), unseen, tilted, stepped) +
                 best_refused->failures.front();
   return site;
 }

@@ -24,7 +24,7 @@ struct SiteParams {
   // The per-cell test rejects much level ground on stereo's structured
   // noise (issue 11): required everywhere under the disc, it leaves no room.
   bool room_on_acceptable_cells = false;
-  double max_cell_slope_deg = 90;
+  double max_cell_slope_deg = 20;
   double min_disc_coverage = 0.75;
   // The ground under the footprint: the plane fitted to every point in the
   // footprint's disc may tilt this much, and the ground may stand this far

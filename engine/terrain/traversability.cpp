@@ -152,19 +152,28 @@ Traversability analyze_traversability(const PlaneGrid& grid, const TerrainParams
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < cols; ++c) {
       const int i = r * cols + c;
-      if (!t.acceptable[std::size_t(i)]) continue;
+      const CellPlane& p = grid.cells[std::size_t(i)];
+      if (!p.valid) continue;
       for (const bool horizontal : {true, false}) {  // right, then down
         const int rr = horizontal ? r : r + 1, cc = horizontal ? c + 1 : c;
         if (rr >= grid.rows || cc >= cols) continue;
         const int j = rr * cols + cc;
-        if (!t.acceptable[std::size_t(j)]) continue;
-        const CellPlane& p = grid.cells[std::size_t(i)];
         const CellPlane& q = grid.cells[std::size_t(j)];
+        if (!q.valid) continue;
+        // A drop-off is recorded between any two planes the robot could stand
+        // on, acceptable or not: a box's top and the ground beside it are
+        // both often rejected on stereo noise, and the footprint must still
+        // not straddle the edge. A steeper plane, extrapolated to the border,
+        // says little about a step.
+        if (!(p.slope_deg <= params.robot_slope_limit_deg &&
+              q.slope_deg <= params.robot_slope_limit_deg))
+          continue;
         const double step = border_step_m(grid, p, q, horizontal);
         if (!(step < params.max_border_dropoff_m)) {
           t.dropoffs.push_back({i, j, step});
           continue;
         }
+        if (!t.acceptable[std::size_t(i)] || !t.acceptable[std::size_t(j)]) continue;
         if (!(normal_angle_deg(p, q) < params.max_normal_difference_deg)) continue;
         uf.unite(i, j);
         if (horizontal) {
