@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "engine/experiments/site_truth.h"
+#include "mission/fused_capture.h"
 #include "mission/robot_cell.h"
 
 namespace nadir::cli {
@@ -73,6 +74,36 @@ double CellConfusionTotals::without_points_percent() const {
   return cells > 0 ? 100.0 * cells_without_points / cells : 0.0;
 }
 
+namespace {
+
+// Whether camera point (x, y, z) of a capture is inside its image.
+bool inside_image(const CaptureOutcome& c, const std::array<double, 3>& p) {
+  const PlaneGrid& g = c.analysis.grid;
+  if (!g.has_camera || !(p[2] > 0)) return false;
+  const double col = g.fx_px * p[0] / p[2] + g.cx_px, row = g.fy_px * p[1] / p[2] + g.cy_px;
+  return col >= -0.5 && row >= -0.5 && col <= g.width_px - 0.5 && row <= g.height_px - 0.5;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> fused_cells_seen(const CaptureOutcome& map, const CaptureOutcome& first,
+                                           const CaptureOutcome& second) {
+  const PlaneGrid& g = map.analysis.grid;
+  std::vector<std::uint8_t> seen(g.cells.size(), 0);
+  const double z_m = median_depth_m(map.capture.cloud);
+  if (!g.has_camera || !std::isfinite(z_m)) return seen;
+  // The map is in the second view's frame; the first's is one level motion away.
+  const LevelTransform to_first = capture_to_capture(second, first);
+  for (std::size_t i = 0; i < g.cells.size(); ++i) {
+    const CellPlane& cell = g.cells[i];
+    const double col = 0.5 * (cell.col0 + cell.col1 - 1), row = 0.5 * (cell.row0 + cell.row1 - 1);
+    const std::array<double, 3> p{(col - g.cx_px) / g.fx_px * z_m, (row - g.cy_px) / g.fy_px * z_m,
+                                  z_m};
+    seen[i] = inside_image(second, p) || inside_image(first, to_first.apply(p[0], p[1], p[2]));
+  }
+  return seen;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
@@ -82,7 +113,7 @@ double percentile(std::vector<double> v, double q) {
 
 CellConfusionTotals capture_cell_confusion(const sim::World& world, const CaptureOutcome& c,
                                            const CellTruthLimits& limits, std::uint64_t seed,
-                                           int view) {
+                                           int view, const std::vector<std::uint8_t>* analysed) {
   CellConfusionTotals out;
   const PlaneGrid& g = c.analysis.grid;
   const Traversability& t = c.analysis.traversability;
@@ -93,6 +124,7 @@ CellConfusionTotals capture_cell_confusion(const sim::World& world, const Captur
   rule.max_slope_deg = t.slope_limit_deg;
   rule.max_step_m = limits.flat_step_m;
   for (std::size_t i = 0; i < g.cells.size(); ++i) {
+    if (analysed && (i >= analysed->size() || !(*analysed)[i])) continue;
     const CellPlane& cell = g.cells[i];
     const double z_m = cell.valid ? cell.centroid_z_m : z_median_m;
     const SiteTruth truth = quad_terrain_truth(world, cell_quad_m(c, cell, z_m), rule);

@@ -55,10 +55,17 @@ struct CellConfusionTotals {
   double without_points_percent() const;
 };
 
-// Every cell of one capture (view 1 or 2) of mission seed `seed`.
+// Every cell of one capture (view 1 or 2, or 3: the fused map) of mission
+// seed `seed`; with `analysed` (one flag per cell), only the flagged cells.
 CellConfusionTotals capture_cell_confusion(const sim::World& world, const CaptureOutcome& capture,
                                            const CellTruthLimits& limits, std::uint64_t seed,
-                                           int view);
+                                           int view,
+                                           const std::vector<std::uint8_t>* analysed = nullptr);
+
+// The fused map's cells whose centre either view saw (inside its image, at
+// the map's median depth): the area the map was made of.
+std::vector<std::uint8_t> fused_cells_seen(const CaptureOutcome& map, const CaptureOutcome& first,
+                                           const CaptureOutcome& second);
 
 // Percentiles (nearest rank) of a sample; NaN when empty.
 double percentile(std::vector<double> v, double q);

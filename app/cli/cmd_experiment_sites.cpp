@@ -24,6 +24,7 @@
 #include "engine/experiments/site_truth.h"
 #include "mission/auto_operator.h"
 #include "mission/cross_view_site.h"
+#include "mission/fused_capture.h"
 #include "mission/memory_store.h"
 #include "mission/robot_cell.h"
 #include "mission/sim/sim_devices.h"
@@ -99,6 +100,7 @@ struct SiteRow {
   SafeCentres centres;
   CellConfusion cells;
   CellConfusionTotals flat_cells;  // both views, against each cell's whole footprint
+  CellConfusionTotals map_cells;   // the fused map's, where either view saw
   double error_m() const { return tool_cable_m - truth.cable_distance_m; }
   bool refused() const { return outcome == "no_safe_site"; }
 };
@@ -231,6 +233,12 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams
   for (int view = 1; view <= 2; ++view)
     if (const CaptureOutcome* c = m.capture(view))
       r.flat_cells.add(capture_cell_confusion(*world, *c, CellTruthLimits{}, seed, view));
+  if (m.fused_map && m.capture(1) && m.capture(2)) {
+    const std::vector<std::uint8_t> seen =
+        fused_cells_seen(*m.fused_map, *m.capture(1), *m.capture(2));
+    r.map_cells = capture_cell_confusion(*world, *m.fused_map, CellTruthLimits{}, seed,
+                                         kFusedCaptureIndex, &seen);
+  }
   return r;
 }
 
@@ -280,7 +288,7 @@ struct Totals {
   double largest_over_m = kNaN;  // max_error_m when positive (an over-estimate)
   int over_estimates = 0;
   CellConfusion cells;
-  CellConfusionTotals flat_cells;
+  CellConfusionTotals flat_cells, map_cells;
 };
 
 void add_refusal(const SiteRow& r, Totals* t) {
@@ -324,6 +332,7 @@ Totals totals_of(const std::vector<SiteRow>& rows) {
     add_cable_error(r, &t);
     t.cells.add(r.cells);
     t.flat_cells.add(r.flat_cells);
+    t.map_cells.add(r.map_cells);
   }
   summarise_errors(&t);
   return t;
@@ -350,13 +359,14 @@ void print_confusion(const CellConfusion& c) {
 }
 
 // Issue 11's measures over every cell of both views.
-void print_flat_cells(const CellConfusionTotals& f, bool list_unsafe) {
+void print_flat_cells(const CellConfusionTotals& f, bool list_unsafe,
+                      const char* what = "cells of both views") {
   const CellTruthLimits lim;
   std::printf(
-      "cells of both views (truth over each cell's footprint; flat: true slope <= the "
+      "%s (truth over each cell's footprint; flat: true slope <= the "
       "analysis' limit and residual <= %.2f m; clearly unsafe: slope > %.0f deg or residual > "
       "%.2f m):\n",
-      lim.flat_step_m, lim.unsafe_slope_deg, lim.unsafe_step_m);
+      what, lim.flat_step_m, lim.unsafe_slope_deg, lim.unsafe_step_m);
   std::printf("  truly flat cells with points judged unacceptable: %d of %d (%.1f%%)\n",
               f.flat_rejected, f.flat_with_points, f.flat_rejected_percent());
   std::printf("  cells without points: %d of %d (%.1f%% of the analysed area); truly flat: %d\n",
@@ -404,6 +414,8 @@ void print_totals(const Totals& t, const SiteTruthRule& rule, bool list_unsafe) 
   print_cable_error(t);
   print_confusion(t.cells);
   print_flat_cells(t.flat_cells, list_unsafe);
+  if (t.map_cells.cells > 0)
+    print_flat_cells(t.map_cells, list_unsafe, "cells of the fused map that either view saw");
 }
 
 // Infinity and unknowns as null.
@@ -464,7 +476,8 @@ nlohmann::json row_json(const SiteRow& r) {
           {"candidate_centres_analysed", r.centres.analysed},
           {"safe_centres_analysed", r.centres.safe_analysed},
           {"cells", confusion_json(r.cells)},
-          {"cells_both_views", flat_cells_json(r.flat_cells)}};
+          {"cells_both_views", flat_cells_json(r.flat_cells)},
+          {"cells_fused_map", flat_cells_json(r.map_cells)}};
 }
 
 nlohmann::json totals_json(const Totals& t) {
@@ -486,7 +499,8 @@ nlohmann::json totals_json(const Totals& t) {
           {"cable_over_estimates", t.over_estimates},
           {"tool_saw_no_cable", t.tool_saw_no_cable},
           {"cells", confusion_json(t.cells)},
-          {"cells_both_views", flat_cells_json(t.flat_cells)}};
+          {"cells_both_views", flat_cells_json(t.flat_cells)},
+          {"cells_fused_map", flat_cells_json(t.map_cells)}};
 }
 
 nlohmann::json rule_json(const SiteTruthRule& rule) {
