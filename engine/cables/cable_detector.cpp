@@ -313,6 +313,7 @@ double thesis_rho_difference(const Line& a, const Line& b) {
 struct RidgeCheck {
   bool ok = false;
   double partner_offset_px = 0;  // signed, along the normal, to the other edge
+  double pair_fraction = 0;      // partner votes / own votes
 };
 
 RidgeCheck check_ridge(const Line& l, const Edges& e, int width, double focal_px, double band_px,
@@ -349,6 +350,7 @@ RidgeCheck check_ridge(const Line& l, const Edges& e, int width, double focal_px
       best_at = b;
     }
   }
+  out.pair_fraction = double(best) / own;
   out.ok = best > 0 && double(best) >= p.min_pair_fraction * own;
   out.partner_offset_px = side * (double(best_at) + 0.5);
   return out;
@@ -408,10 +410,17 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
     }
     if (seen) continue;
     examined.push_back(l);
+    CableCandidate candidate;
+    candidate.orientation_deg = std::fmod(l.theta_deg + 90.0, 180.0);
+    candidate.rho_px = l.rho_px;
+    candidate.votes = l.votes;
     if (have_primary) {
       // Sorted by votes: once below both ratios nothing later can pass.
       const double v = l.votes;
-      if (v <= p.primary_ratio * out.best_votes && v <= p.secondary_ratio * out.best_votes) break;
+      if (v <= p.primary_ratio * out.best_votes && v <= p.secondary_ratio * out.best_votes) {
+        out.candidates.push_back(candidate);
+        break;
+      }
       double dt = 0, dr = 0;
       line_difference(primary, l, dt, dr);
       const double thesis_dr = thesis_rho_difference(primary, l);
@@ -422,16 +431,25 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
           thesis_dr > rho_separation_px || dt > p.secondary_min_orientation_separation_deg;
       const bool accepted = v > p.primary_ratio * out.best_votes ||
                             (v > p.secondary_ratio * out.best_votes && different);
-      if (!accepted || !different) continue;
+      if (!accepted || !different) {
+        candidate.verdict = accepted ? CandidateVerdict::NotDistinct : CandidateVerdict::BelowRatio;
+        out.candidates.push_back(candidate);
+        continue;
+      }
     }
     RidgeCheck ridge;
     if (p.require_paired_edges) {
       ridge = check_ridge(l, edges, width, focal, band_px, p, b.hist);
+      candidate.pair_fraction = ridge.pair_fraction;
       if (!ridge.ok) {
         ++out.rejected_lines;
+        candidate.verdict = CandidateVerdict::NotRidge;
+        out.candidates.push_back(candidate);
         continue;
       }
     }
+    candidate.verdict = CandidateVerdict::Cable;
+    out.candidates.push_back(candidate);
     const CableClass cls = have_primary ? CableClass::Secondary : CableClass::Primary;
     out.cables.push_back(make_cable(l, ridge.partner_offset_px, cls, edges, band_px));
     if (have_primary) break;

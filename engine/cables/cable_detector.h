@@ -31,12 +31,30 @@ struct Cable {
   std::vector<PixelRC> pixels;  // edge pixels of both its edges, for drawing
 };
 
+// What the vote rules made of one examined Hough peak (for the experiments'
+// diagnosis of a missed cable; not used by the analysis).
+enum class CandidateVerdict {
+  Cable,        // reported
+  NotRidge,     // no partner edge: a step, not a thin raised ridge
+  BelowRatio,   // too few votes against the best cable's
+  NotDistinct,  // too close to a reported cable in rho and orientation
+};
+
+struct CableCandidate {
+  double orientation_deg = 0;  // as Cable::orientation_deg
+  double rho_px = 0;           // signed, of this edge line (normal angle in [0, 180))
+  int votes = 0;
+  double pair_fraction = 0;  // partner edge votes / own votes (0 when not checked)
+  CandidateVerdict verdict = CandidateVerdict::BelowRatio;
+};
+
 struct CableDetection {
-  std::vector<Cable> cables;  // primary first, then at most one secondary
-  int edge_pixels = 0;        // pixels above the Sobel threshold
-  int hole_pixels = 0;        // pixels without a valid point
-  int rejected_lines = 0;     // strong straight edges that are not cable-shaped
-  double best_votes = 0;      // votes the ratio rules are relative to
+  std::vector<Cable> cables;               // primary first, then at most one secondary
+  std::vector<CableCandidate> candidates;  // examined peaks, strongest first
+  int edge_pixels = 0;                     // pixels above the Sobel threshold
+  int hole_pixels = 0;                     // pixels without a valid point
+  int rejected_lines = 0;                  // strong straight edges that are not cable-shaped
+  double best_votes = 0;                   // votes the ratio rules are relative to
   double elapsed_ms = 0;
 };
 
