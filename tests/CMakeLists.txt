@@ -35,7 +35,7 @@ include(GoogleTest)
 
 nadir_test(cloud nadir_cloud)
 nadir_test(terrain nadir_terrain)
-nadir_test(cables nadir_cables)
+nadir_test(cables nadir_cables nadir_experiments)
 nadir_test(analysis nadir_analysis)
 nadir_test(stereo nadir_stereo nadir_mission_camera nadir_image)
 nadir_test(sim nadir_sim)

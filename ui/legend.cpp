@@ -75,7 +75,7 @@ std::span<const LegendItem> overlay_legend() {
       {overlay(overlay_colors::kAcceptable), "acceptable"},
       {overlay(overlay_colors::kUnacceptable), "unacceptable"},
       {overlay(overlay_colors::kPrimaryCable), "cable / drop-off", Swatch::Line},
-      {overlay(overlay_colors::kSecondaryCable), "2nd cable", Swatch::Line},
+      {overlay(overlay_colors::kSecondaryCable), "further cable", Swatch::Line},
       {kCautionAmber, "cable hidden here", Swatch::Dashed},
       {IM_COL32(255, 255, 255, 255), "site", Swatch::Outline},
       {im_color(kRobotCell), "robot"},

@@ -22,7 +22,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableParams, height_scale, height_clamp, sobe
                                    secondary_min_rho_separation_bins, theta_subdivisions,
                                    rho_subdivisions, secondary_min_orientation_separation_deg,
                                    require_paired_edges, max_cable_width_m, min_pair_fraction,
-                                   max_candidate_lines)
+                                   max_candidate_lines, max_occlusion_fill_px, thesis_vote_rule,
+                                   max_cables, further_cable_ratio, max_shared_support)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CableMatchParams, expected_rotation_deg, tolerance_deg)
 
 namespace {
@@ -136,6 +137,10 @@ Status check_ranges(const AnalysisParams& p, const std::string& source) {
   r.real("cables.max_cable_width_m", c.max_cable_width_m, 0, 10, true);
   r.real("cables.min_pair_fraction", c.min_pair_fraction, 0, 1);
   r.integer("cables.max_candidate_lines", c.max_candidate_lines, 1, 1024);
+  r.real("cables.max_occlusion_fill_px", c.max_occlusion_fill_px, 0, 10000);
+  r.integer("cables.max_cables", c.max_cables, 1, 64);
+  r.real("cables.further_cable_ratio", c.further_cable_ratio, 0, 1);
+  r.real("cables.max_shared_support", c.max_shared_support, 0, 1);
   // Angle steps finer than 0.05 deg cost time per edge pixel without
   // resolving anything more; the cell count bounds memory.
   const double angles = double(c.theta_bins) * c.theta_subdivisions;

@@ -173,10 +173,37 @@ double sequential_depth(const PointCloud& cloud, float* z, std::size_t n, DepthI
   return count > 0 ? z_sum / double(count) : 0.0;
 }
 
+// Fills the occlusion-shaped holes of the depth image (see
+// CableParams::max_occlusion_fill_px). The matcher's reference is the left
+// image, and the ground the right camera cannot see lies just left of a
+// nearer thing there: along each row, a run of holes at most max_gap_px long
+// whose left bound is a point at least as far as its right bound takes the
+// left bound's z. Other holes (a nearer point on the left: no occlusion; the
+// image's left or right edge: the band only the left camera sees) stay
+// holes. The mean z is taken before, over points only.
+void fill_occlusions(float* z, int width, int height, double max_gap_px) {
+  if (!(max_gap_px >= 1)) return;
+  const int max_gap = int(std::min<double>(max_gap_px, width));
+  for (int i = 0; i < height; ++i) {
+    float* row = z + std::size_t(i) * std::size_t(width);
+    int last_point = -1;  // column of the last point seen
+    for (int j = 0; j < width; ++j) {
+      if (row[j] != row[j]) continue;
+      const int gap = j - last_point - 1;
+      if (last_point >= 0 && gap > 0 && gap <= max_gap && row[last_point] >= row[j]) {
+        const float far = row[last_point];
+        for (int k = last_point + 1; k < j; ++k) row[k] = far;
+      }
+      last_point = j;
+    }
+  }
+}
+
 // The depth image of the cloud and the mean of its z, taken as the sum in
 // point order over the count. The same pass gathers the focal length's sums
 // over every 7th point (see focal_px).
-DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer) {
+DepthImage make_depth_image(const PointCloud& cloud, const CableParams& p,
+                            ScratchArray<float>& buffer) {
   DepthImage img;
   img.width = cloud.width;
   img.height = cloud.height;
@@ -184,6 +211,7 @@ DepthImage make_depth_image(const PointCloud& cloud, ScratchArray<float>& buffer
   float* z = buffer.fill_bytes(n, 0xff);  // all bits set: a NaN
   img.z = z;
   if (!scatter_depth(cloud, z, img)) img.mean_z = sequential_depth(cloud, z, n, img);
+  fill_occlusions(z, img.width, img.height, p.max_occlusion_fill_px);
   focal_sums(cloud, img);
   return img;
 }
@@ -380,8 +408,72 @@ Cable make_cable(const Line& l, double partner_offset_px, CableClass cls, const 
   return cable;
 }
 
-// The thesis' vote rules over the candidates, strongest first, with the
-// ridge-shape check: the primary cable and at most one secondary.
+// A reported cable: its strongest edge line and the signed offset to its
+// other edge.
+struct Reported {
+  Line line;
+  double partner_offset_px = 0;
+};
+
+// Share of the edge pixels that vote for l (within band_px of it) lying on
+// the ridge of r (between r's two edges, band_px either side): a line
+// through another cable's own pixels (a sagging cable seen as two lines at a
+// few degrees, the butterfly around its peak) is that cable, a crossing
+// cable shares only the pixels near the crossing.
+double shared_support(const Line& l, const Reported& r, const Edges& e, double band_px) {
+  const double c = std::cos(l.theta_deg * kDegToRad), s = std::sin(l.theta_deg * kDegToRad);
+  const double rc = std::cos(r.line.theta_deg * kDegToRad);
+  const double rs = std::sin(r.line.theta_deg * kDegToRad);
+  const double lo = std::min(0.0, r.partner_offset_px) - band_px - 1;
+  const double hi = std::max(0.0, r.partner_offset_px) + band_px + 1;
+  int own = 0, shared = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (std::abs(e.col[k] * c + e.row[k] * s - l.rho_px) > band_px) continue;
+    ++own;
+    const double d = e.col[k] * rc + e.row[k] * rs - r.line.rho_px;
+    shared += int(d >= lo && d <= hi);
+  }
+  return own > 0 ? double(shared) / own : 0.0;
+}
+
+// Whether candidate l passes the vote rule against the cables reported so
+// far (the first of which, the primary, set out.best_votes), and if not,
+// why. `stop` is set when no later (weaker) candidate can pass either.
+CandidateVerdict vote_rule(const Line& l, const std::vector<Reported>& reported,
+                           double rho_separation_px, double band_px, const Edges& edges,
+                           const CableParams& p, const CableDetection& out, bool& stop) {
+  const double v = l.votes, best = out.best_votes;
+  if (p.thesis_vote_rule) {
+    // Sorted by votes: once below both ratios nothing later can pass.
+    if (v <= p.primary_ratio * best && v <= p.secondary_ratio * best) {
+      stop = true;
+      return CandidateVerdict::BelowRatio;
+    }
+    double dt = 0, dr = 0;
+    line_difference(reported.front().line, l, dt, dr);
+    const double thesis_dr = thesis_rho_difference(reported.front().line, l);
+    // The thesis' 4/7 path asks for a rho 50 bins off, to keep the primary's
+    // own artefacts out; a line that far off in orientation is no artefact
+    // either (see CableParams), so it may take the 4/7 path too.
+    const bool different =
+        thesis_dr > rho_separation_px || dt > p.secondary_min_orientation_separation_deg;
+    const bool accepted = v > p.primary_ratio * best || (v > p.secondary_ratio * best && different);
+    if (!accepted) return CandidateVerdict::BelowRatio;
+    return different ? CandidateVerdict::Cable : CandidateVerdict::NotDistinct;
+  }
+  if (v <= p.further_cable_ratio * best) {
+    stop = true;
+    return CandidateVerdict::BelowRatio;
+  }
+  for (const Reported& r : reported)
+    if (shared_support(l, r, edges, band_px) > p.max_shared_support)
+      return CandidateVerdict::NotDistinct;
+  return CandidateVerdict::Cable;
+}
+
+// The vote rules over the candidates, strongest first, with the ridge-shape
+// check: the primary cable, then up to max_cables - 1 further ones (the
+// thesis' rule: at most one secondary).
 void choose_cables(const DepthImage& img, const Accumulator& acc, const CableParams& p,
                    CableScratch::Buffers& b, CableDetection& out) {
   const Edges& edges = b.edges;
@@ -391,11 +483,12 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
   // Edge pixels of a line: the band its window covers, plus half a pixel for
   // the angle step.
   const double band_px = 0.5 * thesis_rho_bin_px + 0.5;
+  const std::size_t max_cables = p.thesis_vote_rule ? 2 : std::size_t(std::max(1, p.max_cables));
   std::vector<Line>& examined = b.examined;
   examined.clear();
+  std::vector<Reported> reported;
+  reported.reserve(max_cables);
   const double focal = focal_px(img);
-  bool have_primary = false;
-  Line primary;
   for (const auto& cell : b.hough.cells) {
     if (int(examined.size()) >= p.max_candidate_lines) break;
     const Line l = acc.line(cell.second, cell.first);
@@ -414,26 +507,12 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
     candidate.orientation_deg = std::fmod(l.theta_deg + 90.0, 180.0);
     candidate.rho_px = l.rho_px;
     candidate.votes = l.votes;
-    if (have_primary) {
-      // Sorted by votes: once below both ratios nothing later can pass.
-      const double v = l.votes;
-      if (v <= p.primary_ratio * out.best_votes && v <= p.secondary_ratio * out.best_votes) {
+    if (!reported.empty()) {
+      bool stop = false;
+      candidate.verdict = vote_rule(l, reported, rho_separation_px, band_px, edges, p, out, stop);
+      if (candidate.verdict != CandidateVerdict::Cable) {
         out.candidates.push_back(candidate);
-        break;
-      }
-      double dt = 0, dr = 0;
-      line_difference(primary, l, dt, dr);
-      const double thesis_dr = thesis_rho_difference(primary, l);
-      // The thesis' 4/7 path asks for a rho 50 bins off, to keep the primary's
-      // own artefacts out; a line that far off in orientation is no artefact
-      // either (see CableParams), so it may take the 4/7 path too.
-      const bool different =
-          thesis_dr > rho_separation_px || dt > p.secondary_min_orientation_separation_deg;
-      const bool accepted = v > p.primary_ratio * out.best_votes ||
-                            (v > p.secondary_ratio * out.best_votes && different);
-      if (!accepted || !different) {
-        candidate.verdict = accepted ? CandidateVerdict::NotDistinct : CandidateVerdict::BelowRatio;
-        out.candidates.push_back(candidate);
+        if (stop) break;
         continue;
       }
     }
@@ -450,12 +529,11 @@ void choose_cables(const DepthImage& img, const Accumulator& acc, const CablePar
     }
     candidate.verdict = CandidateVerdict::Cable;
     out.candidates.push_back(candidate);
-    const CableClass cls = have_primary ? CableClass::Secondary : CableClass::Primary;
+    const CableClass cls = reported.empty() ? CableClass::Primary : CableClass::Secondary;
     out.cables.push_back(make_cable(l, ridge.partner_offset_px, cls, edges, band_px));
-    if (have_primary) break;
-    have_primary = true;
-    primary = l;
-    out.best_votes = l.votes;
+    if (reported.empty()) out.best_votes = l.votes;
+    reported.push_back({l, ridge.partner_offset_px});
+    if (reported.size() >= max_cables) break;
   }
 }
 
@@ -466,7 +544,7 @@ CableDetection detect_cables(const PointCloud& cloud, const CableParams& p, Cabl
   CableDetection out;
   if (cloud.width <= 0 || cloud.height <= 0 || p.theta_bins <= 0 || p.rho_bins <= 0) return out;
   CableScratch::Buffers& b = *scratch.buffers_;
-  const DepthImage img = make_depth_image(cloud, b.depth);
+  const DepthImage img = make_depth_image(cloud, p, b.depth);
   out.hole_pixels = img.holes;
   sobel_edges(img, p, b);
   out.edge_pixels = int(b.edges.size());

@@ -1,5 +1,6 @@
-// Cable detection on one point cloud: height image from z, Sobel edges, Hough
-// lines, and the thesis' vote rules for a primary and a secondary cable.
+// Cable detection on one point cloud: height image from z (occlusion holes
+// filled as ground), Sobel edges, Hough lines, a ridge-shape check, and a
+// vote rule for a primary and up to CableParams::max_cables - 1 more cables.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,9 @@
 
 namespace nadir {
 
-enum class CableClass { Primary, Secondary };  // drawn red and purple
+// The strongest cable of a view is the primary (red); every further one, up
+// to CableParams::max_cables in all, is a secondary (purple).
+enum class CableClass { Primary, Secondary };
 
 struct PixelRC {
   std::uint16_t row, col;
@@ -75,8 +78,10 @@ class CableScratch {
 };
 
 // Never throws; an empty cloud or one made of holes gives no cable. Holes are
-// never edges: a pixel is an edge only if its whole 3x3 Sobel window has
-// points (see cable_detector.cpp for why). The same result with any scratch.
+// never edges by themselves: a pixel is an edge only if its whole 3x3 Sobel
+// window has depth, and a hole has depth only when it is an occlusion-shaped
+// run along a row, filled from its farther bound (see CableParams). The same
+// result with any scratch.
 CableDetection detect_cables(const PointCloud& cloud, const CableParams& params,
                              CableScratch& scratch);
 CableDetection detect_cables(const PointCloud& cloud, const CableParams& params);

@@ -59,6 +59,46 @@ struct CableParams {
   double max_cable_width_m = 0.06;  // widest cable (or cable bundle) expected
   double min_pair_fraction = 0.3;   // partner edge votes / the line's own votes
   int max_candidate_lines = 32;     // peaks checked for shape, strongest first
+
+  // --- Cables near the baseline (issue 11, README "Cable response curve") --
+  // A cable's ground-side edge is often no edge at all: the strip of ground
+  // beside it that the right camera cannot see (occluded by the cable) is a
+  // hole, f*B*(1/z_cable - 1/z_ground) px long along the rows, so
+  // perpendicular to a cable at angle a from the baseline about that times
+  // sin(a) wide (6 px at 10 deg for a cable 0.9 m up at 2.5 m). A Sobel window
+  // touching it is no edge, so the ridge check finds no partner edge and
+  // rejects the cable (measured: pair fraction 0 below ~25 deg). Such a hole
+  // is ground, and it lies left of the cable in the (left, reference) image:
+  // a run of holes along an image row, at most max_occlusion_fill_px long,
+  // whose left bound is a point at least as far as its right bound, takes
+  // the left bound's z (the background, as occlusion filling in stereo
+  // does). It invents no step (it moves the step its two bounds already have
+  // to the hole's right end, where the nearer thing begins), makes no edge
+  // in a hole on ground of one height, and never raises a hole; holes with
+  // the nearer point on their left are no occlusion and stay holes. 0 = no filling (holes are never
+  // edges: the behaviour up to issue 11). It must cover the widest occlusion of the matcher's depth
+  // range: a cable at the mission's nearest 0.8 m over ground at 3.2 m hides
+  // f*B*(1/0.8 - 1/3.2) = 155 px of a row (measured: 48 px lost every cable
+  // 1.2 m up below 12.5 deg, whose occlusion is 61 px; 100 and 160 found
+  // them all). Longer only fills wider blobs of unmatched ground, which
+  // take the ground's own z.
+  double max_occlusion_fill_px = 160;
+  // Up to max_cables cables per view. The first (the strongest ridge) is the
+  // primary; every further one needs more than further_cable_ratio x its
+  // votes, a ridge shape, and at most max_shared_support of the edge pixels
+  // voting for it may lie on a reported cable's ridge (more: it is a line
+  // through that cable's own pixels, e.g. a sagging cable near the baseline
+  // seen as a second line 4 deg off, measured in the thesis experiment; a
+  // crossing cable shares only the pixels near the crossing). The thesis' 5/6 and 4/7 ratios
+  // dropped real cables whose image is short (a cable crossing a corner of the view has a fraction
+  // of the votes of one across its middle); min_votes and the ridge check are what keep edges that
+  // are not cables out. Lower ratio: weaker cables kept, but a cable's artefact lines too.
+  // thesis_vote_rule = true restores the thesis' rule (primary + at most one secondary,
+  // primary_ratio / secondary_ratio / secondary_min_rho_separation_bins above).
+  bool thesis_vote_rule = false;
+  int max_cables = 4;
+  double further_cable_ratio = 0.25;
+  double max_shared_support = 0.5;
 };
 
 }  // namespace nadir

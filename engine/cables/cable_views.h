@@ -31,9 +31,10 @@ struct CableViewComparison {
   std::vector<HiddenCable> hidden;
 };
 
-// One-to-one matching, smallest orientation error first (greedy; with the
-// one or two cables a view has this is also the optimal assignment in
-// practice). Orientations are taken modulo 180 deg.
+// One-to-one matching: the most matches, then the smallest summed error
+// (exact up to 6 cables a view, the detector reports at most 4 by default;
+// greedy smallest error first beyond). Matches listed smallest error first.
+// Orientations are taken modulo 180 deg.
 CableViewComparison compare_cable_views(const std::vector<Cable>& first,
                                         const std::vector<Cable>& second,
                                         const CableMatchParams& params);

@@ -245,8 +245,8 @@ TEST(CableDetector, UnmatchedBaselineCableIsNotReported) {
 
 // Requirement 4: holes never create edges. With a cable 0.75 m up the mean z
 // is off the ground, so holes at the mean level (the thesis' code) or at
-// z = 0.5 (its text) would both be steps; here every edge pixel lies on one
-// of the cable's two borders.
+// z = 0.5 (its text) would both be steps; here every edge pixel of the cable
+// lies on its borders.
 TEST(CableDetector, HolesCreateNoEdges) {
   SyntheticScene s = scene(1.5, 60);
   s.hole_fraction = 0.3;
@@ -267,7 +267,14 @@ TEST(CableDetector, HolesCreateNoEdges) {
     if (dist > 12) ++far;
   }
   EXPECT_EQ(far, 0);
-  EXPECT_LE(d.edge_pixels, total + total / 10) << "edges off the cable: " << describe(d);
+  // Occlusion-shaped holes are filled as ground (CableParams::
+  // max_occlusion_fill_px): where a blob of holes cuts into the cable, the
+  // cable's end at the blob is a real step and an edge, across the cable
+  // rather than along it (measured: 14 % more edges than the cable's lines
+  // hold). Without the cable the same holes give no edge at all.
+  EXPECT_LE(d.edge_pixels, total + total / 5) << "edges off the cable: " << describe(d);
+  s.cables.clear();
+  EXPECT_EQ(detect_cables(testing::make_synthetic_cloud(s), CableParams{}).edge_pixels, 0);
 }
 
 // Requirement 6: conventions of orientation, theta and rho.
