@@ -117,5 +117,28 @@ TEST(CableViews, EmptyAndBadInput) {
   EXPECT_EQ(r.hidden.size(), 2u);
 }
 
+// Four cables a view (issue 11): smallest error first would pair 30 with 21
+// (9 deg) and leave 10 and 45 hidden; the assignment that matches both is
+// taken (10-21: 11 deg, 30-45: 15 deg).
+TEST(CableViews, MostMatchesBeforeSmallestError) {
+  CableMatchParams p;
+  p.expected_rotation_deg = 0;
+  p.tolerance_deg = 20;
+  const CableViewComparison r =
+      compare_cable_views(cables({10, 30, 90, 130}), cables({21, 45, 92, 128}), p);
+  EXPECT_EQ(r.matches.size(), 4u);
+  EXPECT_TRUE(r.hidden.empty());
+  for (const CableMatch& m : r.matches) {
+    if (m.first_index == 0) {
+      EXPECT_EQ(m.second_index, 0);
+    }
+    if (m.first_index == 1) {
+      EXPECT_EQ(m.second_index, 1);
+    }
+  }
+  for (std::size_t k = 1; k < r.matches.size(); ++k)
+    EXPECT_LE(r.matches[k - 1].orientation_error_deg, r.matches[k].orientation_error_deg);
+}
+
 }  // namespace
 }  // namespace nadir
