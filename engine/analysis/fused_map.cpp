@@ -192,14 +192,8 @@ SiteAnalysis analyze_fused_cloud(const FusedCloud& fused, const AnalysisParams& 
   Stopwatch step;
   result.grid = fit_plane_grid(fused.cloud, terrain, ws.planes);
   result.timings.planes_ms = step.elapsed_ms();
-  step.restart();
-  result.traversability = analyze_traversability(result.grid, terrain, ws.traversability);
-  result.timings.traversability_ms = step.elapsed_ms();
-  step.restart();
   result.cable_grounds = std::move(cables);
-  result.site =
-      recommend_site(result.grid, result.traversability, cable_hazards(result.cable_grounds));
-  result.timings.site_ms = step.elapsed_ms();
+  judge_ground(result, terrain, ws);
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;
   return result;

@@ -9,6 +9,16 @@
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
+void judge_ground(SiteAnalysis& result, const TerrainParams& terrain, AnalysisWorkspace& ws) {
+  Stopwatch step;
+  result.traversability = analyze_traversability(result.grid, terrain, ws.traversability);
+  result.timings.traversability_ms = step.elapsed_ms();
+  step.restart();
+  result.site =
+      recommend_site(result.grid, result.traversability, cable_hazards(result.cable_grounds));
+  result.timings.site_ms += step.elapsed_ms();
+}
+
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
                            AnalysisWorkspace* workspace) {
   AnalysisWorkspace own;
@@ -36,14 +46,9 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   result.timings.planes_ms += step.elapsed_ms();
 
   step.restart();
-  result.traversability = analyze_traversability(result.grid, params.terrain, ws.traversability);
-  result.timings.traversability_ms = step.elapsed_ms();
-
-  step.restart();
   result.cable_grounds = locate_cables(cloud, result.grid, result.cables.cables);
-  result.site =
-      recommend_site(result.grid, result.traversability, cable_hazards(result.cable_grounds));
   result.timings.site_ms = step.elapsed_ms();
+  judge_ground(result, params.terrain, ws);
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;
   return result;

@@ -63,6 +63,10 @@ struct AnalysisWorkspace {
   PointCloud ground;  // the points without the cables' own
 };
 
+// The stages after the planes, on result.grid: traversability, then the
+// site clear of result.cable_grounds (timed into result.timings).
+void judge_ground(SiteAnalysis& result, const TerrainParams& terrain, AnalysisWorkspace& ws);
+
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,
                            AnalysisWorkspace* workspace = nullptr);

@@ -145,12 +145,22 @@ def tag(px, W, x0, x1, y0, y1):
         print(0, 0, 0)
         return
     top, bottom = y0 + blocks[0][0], y0 + blocks[0][1]
+    # The tag's white is the frame's brightest grey, but not always 255: in
+    # a box's shadow it is darker. Pixels within 25 of the brightest grey
+    # (the least of the three channels), and at least 150.
+    brightest = 0
+    for y in range(top, bottom):
+        base = y * W * 3
+        for x in range(x0, x1):
+            i = base + x * 3
+            brightest = max(brightest, min(px[i], px[i + 1], px[i + 2]))
+    level = max(150, min(235, brightest - 25))
     sx = sy = n = 0
     for y in range(top, bottom):
         base = y * W * 3
         for x in range(x0, x1):
             i = base + x * 3
-            if px[i] >= 235 and px[i + 1] >= 235 and px[i + 2] >= 235:
+            if px[i] >= level and px[i + 1] >= level and px[i + 2] >= level:
                 sx, sy, n = sx + x, sy + y, n + 1
     if n < 50:
         print(0, 0, 0)
