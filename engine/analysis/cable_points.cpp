@@ -62,6 +62,9 @@ void copy_unflagged(const PointCloud& cloud, const std::vector<std::uint8_t>& fl
   out.height = cloud.height;
   out.time = cloud.time;
   out.points.clear();
+  // Once, to the cloud's size: growing by doubling would touch about twice
+  // the memory, and fresh pages are what a cold analysis pays most for.
+  out.points.reserve(cloud.points.size());
   for (std::size_t k = 0; k < cloud.points.size(); ++k)
     if (k >= flags.size() || !flags[k]) out.points.push_back(cloud.points[k]);
 }
