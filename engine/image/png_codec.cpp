@@ -8,6 +8,7 @@
 #include <csetjmp>
 #include <cstring>
 
+#include "engine/common/printable_text.h"
 #include "engine/image/codecs.h"
 
 namespace nadir::image_detail {
@@ -91,7 +92,30 @@ void set_transforms(PngJob& j, int depth, int color_type) {
   png_set_interlace_handling(j.png);
 }
 
+// Every chunk up to IEND fits in the bytes there are. libpng allocates a
+// text chunk's declared length before reading it (this build ignores the
+// chunk malloc limit for them), so a 500-byte file could ask for 2 GB.
+bool chunks_fit(const PngJob& j, std::string& error) {
+  constexpr std::size_t kSignature = 8, kFrame = 12;  // length, type ... CRC
+  const std::span<const std::uint8_t> b = j.bytes;
+  for (std::size_t at = kSignature; at + kFrame <= b.size();) {
+    const std::size_t length = (std::size_t(b[at]) << 24) | (std::size_t(b[at + 1]) << 16) |
+                               (std::size_t(b[at + 2]) << 8) | std::size_t(b[at + 3]);
+    const std::string type(reinterpret_cast<const char*>(b.data() + at + 4), 4);
+    if (length > b.size() - at - kFrame) {
+      error = "chunk '" + printable_text(type) + "' at byte " + std::to_string(at) + " claims " +
+              std::to_string(length) + " bytes; only " + std::to_string(b.size() - at - kFrame) +
+              " follow (truncated or corrupt file)";
+      return false;
+    }
+    if (type == "IEND") break;
+    at += kFrame + length;
+  }
+  return true;
+}
+
 bool run_decode(PngJob& j) {
+  if (!chunks_fit(j, j.error)) return false;
   j.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &j, on_error, on_warning);
   if (!j.png || !(j.info = png_create_info_struct(j.png))) {
     j.error = "out of memory";

@@ -70,6 +70,20 @@ TEST(ImageIo, JpegRoundTripIsClose) {
   EXPECT_LT(cv::norm(back->image, bgr, cv::NORM_L1) / double(bgr.total() * 3), 3.0);
 }
 
+// Found by the fuzzer: a 537-byte PNG whose text chunk claims 1.96 GB made
+// libpng allocate it. A chunk longer than the bytes left is refused first.
+TEST(ImageIo, AChunkLongerThanTheFileIsRefusedWithoutAllocatingIt) {
+  std::ifstream in(std::string(NADIR_SOURCE_DIR) +
+                       "/tests/fuzz/seeds/fuzz_image_decoder/text_chunk_claims_2gb.png",
+                   std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 537u);
+  const auto image = decode_image(bytes, ImageColor::Bgr, "bomb.png");
+  ASSERT_FALSE(image.ok());
+  EXPECT_NE(image.error().message.find("claims"), std::string::npos) << image.error().message;
+}
+
 TEST(ImageIo, TheCapIsCheckedOnTheHeader) {
   auto png = encode_png(pattern(100, 100));
   ASSERT_TRUE(png.ok());
