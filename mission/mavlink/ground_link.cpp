@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "engine/common/printable_text.h"
 #include "mission/mavlink/mavlink_enums.h"
 
 namespace nadir::mavlink {
@@ -122,8 +123,11 @@ void GroundLink::on_frame(const Frame& f, double now_s) {
   } else if (const auto ack = decode_command_ack(f)) {
     on_ack(*ack, now_s);
   } else if (const auto t = decode_statustext(f)) {
-    event(LinkEventKind::VehicleText, "Vehicle: " + t->text, now_s, t->severity <= kSeverityWarning,
-          std::nullopt, 0, "", nlohmann::json{{"severity", t->severity}, {"text", t->text}}.dump());
+    // The vehicle's bytes are not ours to trust: invalid UTF-8 would make the
+    // JSON writer throw, and a control character would break the log line.
+    const std::string text = printable_text(t->text);
+    event(LinkEventKind::VehicleText, "Vehicle: " + text, now_s, t->severity <= kSeverityWarning,
+          std::nullopt, 0, "", nlohmann::json{{"severity", t->severity}, {"text", text}}.dump());
   } else if (const auto d = decode_debug_float_array(f)) {
     if (auto r = decode_sim_robot(*d)) sim_robot_ = *r;
   }

@@ -26,7 +26,8 @@ target_link_libraries(nadir_image_fuzzing PUBLIC nadir_cloud_fuzzing opencv_core
 
 # The MAVLink codec and the ground station's protocol (no sockets, no threads).
 set(nadir_mavlink_fuzz_sources
-    ${PROJECT_SOURCE_DIR}/mission/vehicle_link.cpp)
+    ${PROJECT_SOURCE_DIR}/mission/vehicle_link.cpp
+    ${PROJECT_SOURCE_DIR}/engine/common/printable_text.cpp)
 foreach(f mavlink_crc message_table payload frame parser messages sim_robot_report
           link_quality_meter ground_link ground_link_commands)
   list(APPEND nadir_mavlink_fuzz_sources ${PROJECT_SOURCE_DIR}/mission/mavlink/${f}.cpp)

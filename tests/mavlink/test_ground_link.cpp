@@ -354,5 +354,22 @@ TEST(GroundLink, FollowsOnlyTheFirstAutopilot) {
   EXPECT_FLOAT_EQ(float(link.state(0.2).pose.north_m), 1.0f);
 }
 
+// Found by the MAVLink fuzzer: a STATUSTEXT whose bytes are not UTF-8 made the
+// event's JSON writer throw, which ended the console.
+TEST(GroundLink, AVehicleTextThatIsNotUtf8BecomesAPrintableEvent) {
+  GroundLink link;
+  FakeVehicle v(link);
+  v.heartbeat(0);
+  link.take_events();
+  StatusText t{kSeverityWarning, std::string("Winch \xC0\x01 stop\n"), 0, 0};
+  v.send(encode(t), 0.1);
+  const auto events = link.take_events();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, LinkEventKind::VehicleText);
+  EXPECT_TRUE(events[0].warning);
+  EXPECT_EQ(events[0].text, "Vehicle: Winch \\xc0\\x01 stop\\x0a");
+  EXPECT_NE(events[0].data_json.find("\\\\xc0"), std::string::npos) << events[0].data_json;
+}
+
 }  // namespace
 }  // namespace nadir::mavlink
