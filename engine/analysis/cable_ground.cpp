@@ -10,29 +10,63 @@ namespace {
 constexpr int kSearchPx = 3;        // an edge pixel lies within a few pixels of the cable's own
 constexpr std::size_t kStride = 2;  // every other edge pixel: millimetres apart anyway
 
-// Index of the point at each pixel, -1 for holes.
-std::vector<int> pixel_points(const PointCloud& cloud) {
-  std::vector<int> at(
-      std::size_t(std::max(0, cloud.width)) * std::size_t(std::max(0, cloud.height)), -1);
-  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
-    const CloudPoint& p = cloud.points[k];
-    if (p.col < cloud.width && p.row < cloud.height)
-      at[std::size_t(p.row) * std::size_t(cloud.width) + p.col] = int(k);
+// The point at a pixel, -1 for a hole. A cloud in row-major pixel order (as
+// stereo and the file readers give it) is searched by row: a table of row
+// starts, where an index of the whole image would cost a new process 1.2 MB
+// of fresh pages (4 ms) for a few thousand lookups. Any other order gets
+// that index.
+class PixelPoints {
+ public:
+  explicit PixelPoints(const PointCloud& cloud) : cloud_(cloud) {
+    const int h = std::max(0, cloud.height), w = std::max(0, cloud.width);
+    row_start_.assign(std::size_t(h) + 1, 0);
+    long previous = -1;
+    for (const CloudPoint& p : cloud.points) {
+      const long at = p.row < h && p.col < w ? long(p.row) * w + p.col : -1;
+      if (at <= previous) {
+        index_every_pixel(h, w);
+        return;
+      }
+      previous = at;
+      ++row_start_[std::size_t(p.row) + 1];
+    }
+    for (std::size_t r = 1; r < row_start_.size(); ++r) row_start_[r] += row_start_[r - 1];
   }
-  return at;
-}
+
+  int at(int row, int col) const {
+    if (!index_.empty()) return index_[std::size_t(row) * std::size_t(cloud_.width) + col];
+    const auto first = cloud_.points.begin() + row_start_[std::size_t(row)];
+    const auto last = cloud_.points.begin() + row_start_[std::size_t(row) + 1];
+    const auto it = std::lower_bound(first, last, col,
+                                     [](const CloudPoint& p, int c) { return int(p.col) < c; });
+    return it != last && int(it->col) == col ? int(it - cloud_.points.begin()) : -1;
+  }
+
+ private:
+  void index_every_pixel(int h, int w) {
+    index_.assign(std::size_t(w) * std::size_t(h), -1);
+    for (std::size_t k = 0; k < cloud_.points.size(); ++k) {
+      const CloudPoint& p = cloud_.points[k];
+      if (p.col < w && p.row < h) index_[std::size_t(p.row) * std::size_t(w) + p.col] = int(k);
+    }
+  }
+
+  const PointCloud& cloud_;
+  std::vector<int> row_start_;  // cloud.height + 1 offsets (row-major clouds)
+  std::vector<int> index_;      // every pixel's point (other clouds)
+};
 
 // The points nearest to and farthest from the camera in the window around
 // (row, col): at an edge pixel of a cable, the cable and the ground beside it.
 struct NearFar {
   int near = -1, far = -1;
 };
-NearFar near_far(const PointCloud& cloud, const std::vector<int>& at, int row, int col) {
+NearFar near_far(const PointCloud& cloud, const PixelPoints& at, int row, int col) {
   NearFar nf;
   for (int r = std::max(0, row - kSearchPx); r <= std::min(cloud.height - 1, row + kSearchPx); ++r)
     for (int c = std::max(0, col - kSearchPx); c <= std::min(cloud.width - 1, col + kSearchPx);
          ++c) {
-      const int k = at[std::size_t(r) * std::size_t(cloud.width) + std::size_t(c)];
+      const int k = at.at(r, c);
       if (k < 0) continue;
       const float z = cloud.points[std::size_t(k)].z_m;
       if (nf.near < 0 || z < cloud.points[std::size_t(nf.near)].z_m) nf.near = k;
@@ -59,7 +93,7 @@ std::optional<GroundPoint> ray_below_cable(const PlaneGrid& grid, PixelRC px,
   return GroundPoint{(*xy)[0], (*xy)[1]};
 }
 
-CableGround locate(const PointCloud& cloud, const std::vector<int>& at, const PlaneGrid& grid,
+CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGrid& grid,
                    const Cable& cable, double min_height_m) {
   CableGround g;
   std::vector<double> heights, ground_depths;
@@ -96,7 +130,7 @@ std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid&
                                        const std::vector<Cable>& cables, double min_height_m) {
   std::vector<CableGround> grounds;
   if (cables.empty()) return grounds;
-  const std::vector<int> at = pixel_points(cloud);
+  const PixelPoints at(cloud);
   for (const Cable& cable : cables) grounds.push_back(locate(cloud, at, grid, cable, min_height_m));
   return grounds;
 }

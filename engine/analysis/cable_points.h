@@ -22,11 +22,9 @@ namespace nadir {
 std::vector<std::uint8_t> cable_point_flags(const PointCloud& cloud, const PlaneGrid& grid,
                                             const std::vector<Cable>& cables,
                                             double max_cable_width_m, double min_height_m = 0.05);
-
-// The cloud's points without the flagged ones, into `out` (its memory
-// reused: the caller keeps it from capture to capture). Size and time kept;
-// the image is left out (the planes do not read it).
-void copy_unflagged(const PointCloud& cloud, const std::vector<std::uint8_t>& flags,
-                    PointCloud& out);
+// The same into `flags`, whose memory is reused (AnalysisWorkspace keeps it).
+void cable_point_flags(const PointCloud& cloud, const PlaneGrid& grid,
+                       const std::vector<Cable>& cables, double max_cable_width_m,
+                       std::vector<std::uint8_t>& flags, double min_height_m = 0.05);
 
 }  // namespace nadir

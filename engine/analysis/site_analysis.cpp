@@ -36,12 +36,12 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
 
   // The planes again without the cables' own points, when there are any.
   step.restart();
-  const std::vector<std::uint8_t> flags =
-      cable_point_flags(cloud, result.grid, result.cables.cables, params.cables.max_cable_width_m);
+  std::vector<std::uint8_t>& flags = ws.cable_points;
+  cable_point_flags(cloud, result.grid, result.cables.cables, params.cables.max_cable_width_m,
+                    flags);
   result.cable_points = int(std::count(flags.begin(), flags.end(), std::uint8_t(1)));
   if (result.cable_points > 0) {
-    copy_unflagged(cloud, flags, ws.ground);
-    result.grid = fit_plane_grid(ws.ground, params.terrain, ws.planes);
+    result.grid = fit_plane_grid(cloud, params.terrain, ws.planes, &flags);
   }
   result.timings.planes_ms += step.elapsed_ms();
 

@@ -3,6 +3,7 @@
 // the workspace that keeps its scratch memory from capture to capture.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/analysis/analysis_params.h"
@@ -60,7 +61,7 @@ struct AnalysisWorkspace {
   PlaneGridScratch planes;
   TraversabilityScratch traversability;
   CableScratch cables;
-  PointCloud ground;  // the points without the cables' own
+  std::vector<std::uint8_t> cable_points;  // one flag per point: a cable's own
 };
 
 // The stages after the planes, on result.grid: traversability, then the

@@ -326,7 +326,8 @@ static_assert(offsetof(CloudPoint, y_m) == 4 && offsetof(CloudPoint, z_m) == 8 &
 // infinity makes the run's sums non-finite (finite floats cannot), and such
 // a run is summed again from its first point with the check.
 NADIR_VECTOR_CLONES
-void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
+void accumulate(const PointCloud& cloud, const std::uint8_t* skip, PlaneGrid& grid,
+                PlaneGridScratch::Buffers& b) {
   const std::size_t ncells = grid.cells.size();
   bin_lookup(grid.height_px, grid.rows, b.row_bin);
   bin_lookup(grid.width_px, grid.cols, b.col_bin);
@@ -372,6 +373,12 @@ void accumulate(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buff
   };
   for (std::size_t k = 0; k < np; ++k) {
     const CloudPoint& p = points[k];
+    if (skip && skip[k]) {  // a skipped point ends the run; the next one starts another
+      if (cur != ncells) end_run(k);
+      cur = ncells;
+      rows = cols_px = 0;
+      continue;
+    }
     Double4 v;
     load(k, v);
     if (!inside(p)) {
@@ -500,12 +507,14 @@ void support_planes(PlaneGrid& grid, const TerrainParams& params,
 
 // Second pass: excess kurtosis of the residuals (their mean is zero for a
 // least-squares plane with intercept, so raw moments suffice).
-void kurtosis(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffers& b) {
+void kurtosis(const PointCloud& cloud, const std::uint8_t* skip, PlaneGrid& grid,
+              PlaneGridScratch::Buffers& b) {
   const std::size_t ncells = grid.cells.size();
   b.m2.assign(ncells, 0.0);
   b.m4.assign(ncells, 0.0);
-  for (const CloudPoint& p : cloud.points) {
-    if (p.row >= grid.height_px || p.col >= grid.width_px) continue;
+  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+    const CloudPoint& p = cloud.points[k];
+    if ((skip && skip[k]) || p.row >= grid.height_px || p.col >= grid.width_px) continue;
     if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.z_m)) continue;
     const std::size_t i =
         std::size_t(b.row_bin[p.row]) * std::size_t(grid.cols) + std::size_t(b.col_bin[p.col]);
@@ -529,11 +538,13 @@ void kurtosis(const PointCloud& cloud, PlaneGrid& grid, PlaneGridScratch::Buffer
 }  // namespace
 
 PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
-                         PlaneGridScratch& scratch) {
+                         PlaneGridScratch& scratch, const std::vector<std::uint8_t>* skip) {
+  const std::uint8_t* skipped =
+      skip && skip->size() == cloud.points.size() ? skip->data() : nullptr;
   PlaneGridScratch::Buffers& b = *scratch.buffers_;
   PlaneGrid grid;
   init_cells(cloud, params, grid);
-  accumulate(cloud, grid, b);
+  accumulate(cloud, skipped, grid, b);
   int valid = 0;
   double valid_points = 0;
   for (std::size_t i = 0; i < grid.cells.size(); ++i) {
@@ -550,7 +561,7 @@ PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
   for (std::size_t i = 0; i < grid.cells.size(); ++i)
     b.moments[i] = grid.cells[i].valid ? moments_of(b.sums[i]) : Moments{};
   support_planes(grid, params, b.moments);
-  if (params.compute_kurtosis) kurtosis(cloud, grid, b);
+  if (params.compute_kurtosis) kurtosis(cloud, skipped, grid, b);
   return grid;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -86,16 +87,20 @@ class PlaneGridScratch {
   struct Buffers;  // defined in plane_grid.cpp
 
  private:
-  friend PlaneGrid fit_plane_grid(const PointCloud&, const TerrainParams&, PlaneGridScratch&);
+  friend PlaneGrid fit_plane_grid(const PointCloud&, const TerrainParams&, PlaneGridScratch&,
+                                  const std::vector<std::uint8_t>*);
   std::unique_ptr<Buffers> buffers_;
 };
 
 // Fits every cell in one pass over the points (per-cell shifted sums, then a
 // centred least-squares solve per cell), then the neighbour angles. Never
 // fails: empty or degenerate input gives invalid cells. The same result
-// with any scratch.
+// with any scratch. `skip` (one flag per point, ignored unless it has one)
+// leaves the flagged points out, as if the cloud did not hold them, without
+// a copy of the cloud (7 MB of fresh pages in a new process).
 PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params,
-                         PlaneGridScratch& scratch);
+                         PlaneGridScratch& scratch,
+                         const std::vector<std::uint8_t>* skip = nullptr);
 PlaneGrid fit_plane_grid(const PointCloud& cloud, const TerrainParams& params);
 
 // Ground x/y (metres, camera frame) seen at an image pixel, including hole

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "engine/analysis/cable_ground.h"
+#include "engine/analysis/cable_points.h"
 #include "engine/analysis/site_analysis.h"
 #include "tests/support/synthetic_cloud.h"
 
@@ -77,6 +78,58 @@ TEST(CablePoints, TheCellsUnderACableAreFittedToTheGround) {
   for (const CellPlane& c : raw.cells)
     if (c.valid) raw_steepest = std::max(raw_steepest, c.slope_deg);
   EXPECT_GT(raw_steepest, 20.0);
+}
+
+// Skipping the flagged points in place fits the planes a copy of the cloud
+// without them gets (the camera model, sampled once a run of points, may
+// differ in its last digits).
+TEST(CablePoints, SkippingThemFitsAsACopyWithoutThem) {
+  const Seen s = see({0.30, 0, 90, 0.6, 0.016, false});
+  const std::vector<std::uint8_t> flags =
+      cable_point_flags(s.cloud, fit_plane_grid(s.cloud, TerrainParams{}), s.analysis.cables.cables,
+                        CableParams{}.max_cable_width_m);
+  ASSERT_GT(std::count(flags.begin(), flags.end(), std::uint8_t(1)), 1000);
+  PointCloud copy = s.cloud;
+  copy.points.clear();
+  for (std::size_t k = 0; k < s.cloud.points.size(); ++k)
+    if (!flags[k]) copy.points.push_back(s.cloud.points[k]);
+  PlaneGridScratch scratch;
+  const PlaneGrid skipped = fit_plane_grid(s.cloud, TerrainParams{}, scratch, &flags);
+  const PlaneGrid copied = fit_plane_grid(copy, TerrainParams{});
+  ASSERT_EQ(skipped.cells.size(), copied.cells.size());
+  for (std::size_t i = 0; i < copied.cells.size(); ++i) {
+    const CellPlane &a = skipped.cells[i], &b = copied.cells[i];
+    ASSERT_EQ(a.points, b.points) << "cell " << i;
+    ASSERT_EQ(a.valid, b.valid) << "cell " << i;
+    EXPECT_NEAR(a.slope_deg, b.slope_deg, 1e-9) << "cell " << i;
+    EXPECT_NEAR(a.c, b.c, 1e-9) << "cell " << i;
+    EXPECT_NEAR(a.area_m2, b.area_m2, 1e-6 * b.area_m2) << "cell " << i;
+  }
+  // A mask of the wrong size is ignored rather than read past its end.
+  const std::vector<std::uint8_t> short_mask(10, 1);
+  const PlaneGrid all = fit_plane_grid(s.cloud, TerrainParams{}, scratch, &short_mask);
+  EXPECT_EQ(all.cells[0].points, fit_plane_grid(s.cloud, TerrainParams{}).cells[0].points);
+}
+
+// The cable's points are found by pixel the same way whatever order the
+// cloud's points come in (a file need not list them row by row).
+TEST(CableGround, ThePointsOrderDoesNotMatter) {
+  const Seen s = see({0.30, 0, 60, 0.6, 0.016, false});
+  ASSERT_FALSE(s.analysis.cables.cables.empty());
+  PointCloud shuffled = s.cloud;
+  std::reverse(shuffled.points.begin(), shuffled.points.end());
+  const auto in_order = locate_cables(s.cloud, s.analysis.grid, s.analysis.cables.cables);
+  const auto reversed = locate_cables(shuffled, s.analysis.grid, s.analysis.cables.cables);
+  ASSERT_EQ(in_order.size(), reversed.size());
+  for (std::size_t i = 0; i < in_order.size(); ++i) {
+    EXPECT_EQ(in_order[i].elevated_points, reversed[i].elevated_points);
+    EXPECT_DOUBLE_EQ(in_order[i].height_m, reversed[i].height_m);
+    ASSERT_EQ(in_order[i].below_m.size(), reversed[i].below_m.size());
+    for (std::size_t k = 0; k < in_order[i].below_m.size(); ++k) {
+      EXPECT_FLOAT_EQ(float(in_order[i].below_m[k].x_m), float(reversed[i].below_m[k].x_m));
+      EXPECT_FLOAT_EQ(float(in_order[i].below_m[k].y_m), float(reversed[i].below_m[k].y_m));
+    }
+  }
 }
 
 }  // namespace
