@@ -132,7 +132,8 @@ std::vector<MissionEvent> LegacyEventReader::read_transition(const MissionEvent&
       break;
     case MissionState::ChooseSite:
       if (captures_[0] && captures_[1])
-        out.push_back(with(after, propose_site(*captures_[0], *captures_[1], match_, SiteParams::clearance_only())));
+        out.push_back(with(after, propose_site(*captures_[0], *captures_[1], match_,
+                                               SiteParams::clearance_only())));
       break;
     case MissionState::Track:
       if (captures_[1]) out.push_back(with(after, telemetry_at(*captures_[1], true)));
@@ -145,8 +146,7 @@ std::vector<MissionEvent> LegacyEventReader::read_transition(const MissionEvent&
 
 std::vector<MissionEvent> LegacyEventReader::read_decision(const MissionEvent& base,
                                                            const json& data) {
-  if (data.contains("inside_largest_region"))
-  {
+  if (data.contains("inside_largest_region")) {
     ev::SiteChosen chosen;
     chosen.row = value_or<int>(data, "row", -1);
     chosen.col = value_or<int>(data, "col", -1);

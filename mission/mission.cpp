@@ -235,7 +235,9 @@ bool Mission::select_site(int row, int col, ev::ChosenBy by) {
   const std::string cell = "cell (" + std::to_string(row) + ", " + std::to_string(col) + ")";
   record((by == ev::ChosenBy::Recommendation ? "Recommended site selected: " + cell
                                              : model_.operator_name + " chose " + cell) +
-             (chosen.inside_largest_region ? "" : " outside the largest traversable region") +
+             (chosen.inside_largest_region || !model_.analysis_params.site.room_on_acceptable_cells
+                  ? ""
+                  : " outside the largest traversable region") +
              (a.safe() ? "" : " (unsafe: " + a.failures.front() + ")"),
          chosen);
   return true;
@@ -454,7 +456,7 @@ void Mission::choose_recommended_site() {
     select_site(r.row, r.col, ev::ChosenBy::Recommendation);
   } else {
     raise_alarm(alarm_key::kNoSite, AlarmSeverity::Caution,
-                "No traversable site found: " + r.reason);
+                "No safe site found: " + r.reason);
   }
 }
 

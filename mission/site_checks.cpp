@@ -8,7 +8,7 @@ std::vector<std::string> site_blockers(const MissionModel& m) {
   if (!m.capture(1) || !m.capture(2)) blockers.push_back("both captures must be analysed first");
   if (m.site.row < 0)
     blockers.push_back("no site chosen");
-  else if (!m.site.inside_largest_region)
+  else if (m.analysis_params.site.room_on_acceptable_cells && !m.site.inside_largest_region)
     blockers.push_back("the chosen cell is outside the largest traversable region");
   for (const std::string& f : m.site.failures) blockers.push_back("site: " + f);
   if (!link_usable(m.vehicle)) blockers.push_back("vehicle: " + link_unusable_reason(m.vehicle));

@@ -72,7 +72,7 @@ StepGuidance site_guidance(const MissionModel& m) {
                                         : std::string(", chosen by you")) +
                     ". Accept it, or click another cell.";
   else
-    g.instruction = "No site recommended. Click a cell of the largest traversable region.";
+    g.instruction = "No site recommended. Click a cell to see what it lacks.";
   if (!g.blocking.empty()) g.instruction += " Acknowledge the warnings or override with a reason.";
   g.next = "Lower the robot on the tether";
   g.primary_label = "Accept site";

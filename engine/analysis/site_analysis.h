@@ -3,6 +3,7 @@
 // the workspace that keeps its scratch memory from capture to capture.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/analysis/analysis_params.h"
@@ -30,9 +31,10 @@ inline constexpr const char* kAnalysisTotalCovers[] = {"planes", "cables", "trav
 
 // Raised whenever analyze_cloud may give another result for the same cloud
 // and parameters (2: cable points left out of the planes, cables located by
-// their own points). An archive's stored analysis is checked against a
-// re-analysis only when it was made by this version.
-inline constexpr int kAnalysisVersion = 2;
+// their own points; 3: cables near the baseline, occlusion holes filled as
+// ground, up to 4 cables a view). An archive's stored analysis is checked
+// against a re-analysis only when it was made by this version.
+inline constexpr int kAnalysisVersion = 3;
 
 struct SiteAnalysis {
   PlaneGrid grid;
@@ -59,8 +61,21 @@ struct AnalysisWorkspace {
   PlaneGridScratch planes;
   TraversabilityScratch traversability;
   CableScratch cables;
-  PointCloud ground;  // the points without the cables' own
+  std::vector<std::uint8_t> cable_points;  // one flag per point: a cable's own
 };
+
+// The points the ground's planes were fitted to: a cloud, less the points
+// flagged in `skip` (one flag per point) when there is one.
+struct GroundPoints {
+  const PointCloud& cloud;
+  const std::vector<std::uint8_t>* skip = nullptr;
+};
+
+// The stages after the planes, on result.grid: traversability, then the
+// site clear of result.cable_grounds, its footprint judged on `ground`
+// (timed into result.timings).
+void judge_ground(SiteAnalysis& result, const GroundPoints& ground, const TerrainParams& terrain,
+                  const SiteParams& site, AnalysisWorkspace& ws);
 
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,

@@ -7,12 +7,15 @@
 
 namespace nadir {
 
-CellPointIndex::CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid)
+CellPointIndex::CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid,
+                               const std::vector<std::uint8_t>* skip)
     : start_(grid.cells.size() + 1, 0), order_(cloud.points.size()) {
+  const bool skipping = skip && skip->size() == cloud.points.size();
   std::vector<int> cell_of(cloud.points.size());
   for (std::size_t k = 0; k < cloud.points.size(); ++k) {
     const CloudPoint& p = cloud.points[k];
-    cell_of[k] = grid.cells.empty() ? -1 : grid.cell_index_of_pixel(p.row, p.col);
+    const bool left_out = grid.cells.empty() || (skipping && (*skip)[k]);
+    cell_of[k] = left_out ? -1 : grid.cell_index_of_pixel(p.row, p.col);
     if (cell_of[k] >= 0) ++start_[std::size_t(cell_of[k]) + 1];
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];

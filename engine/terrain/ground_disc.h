@@ -2,6 +2,7 @@
 // within a disc on the ground, its tilt and how far the points stand off it.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/cloud/point_cloud.h"
@@ -13,7 +14,10 @@ namespace nadir {
 // choice), so that a disc visits only the cells whose points can lie in it.
 class CellPointIndex {
  public:
-  CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid);
+  // Points flagged in `skip` (one flag per point, ignored unless it has
+  // one) are left out.
+  CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid,
+                 const std::vector<std::uint8_t>* skip = nullptr);
   // Indices into cloud.points of the points that fell into cell `cell`.
   const int* begin(int cell) const { return order_.data() + start_[std::size_t(cell)]; }
   const int* end(int cell) const { return order_.data() + start_[std::size_t(cell) + 1]; }

@@ -154,9 +154,10 @@ std::vector<Segment> region_obstacles(const SiteInputs& in, int region) {
     for (int dir = 0; dir < 4; ++dir) {
       const int r = cell.row + kDr[dir], c = cell.col + kDc[dir];
       if (room_cell(in, unseen, r, c, region)) continue;
+      const bool in_grid = r >= 0 && c >= 0 && r < grid.rows && c < grid.cols;
       if (cell.valid || !grid.has_camera)
         obstacles.push_back(cell_edge(grid, cell, dir));
-      else if (r >= 0 && c >= 0 && r < grid.rows && c < grid.cols && grid.at(r, c).valid)
+      else if (in_grid && grid.at(r, c).valid)
         obstacles.push_back(cell_edge(grid, grid.at(r, c), (dir + 2) % 4));
     }
   }
@@ -186,6 +187,12 @@ std::vector<int> candidate_cells(const SiteInputs& in, int region) {
 }
 
 // The distances of a region cell, without the ground under it.
+double distance_m(const Point2& x, const std::vector<Segment>& segments) {
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments) d2 = std::min(d2, distance2_to_segment_m2(x, s));
+  return std::sqrt(d2);
+}
+
 SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& obstacles, int region,
                             int idx) {
   const CellPlane& cell = in.grid.cells[std::size_t(idx)];
@@ -194,16 +201,14 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   a.col = cell.col;
   a.region = region;
   const Point2 centre = cell_centre(in.grid, cell);
+  a.boundary_m = distance_m(centre, obstacles);
   double d2 = std::numeric_limits<double>::infinity();
-  for (const Segment& s : obstacles) d2 = std::min(d2, distance2_to_segment_m2(centre, s));
-  a.boundary_m = std::sqrt(d2);
-  d2 = std::numeric_limits<double>::infinity();
   for (const GroundPoint& h : in.hazards)
     d2 = std::min(
         d2, (centre[0] - h.x_m) * (centre[0] - h.x_m) + (centre[1] - h.y_m) * (centre[1] - h.y_m));
   a.hazard_m = std::sqrt(d2);
   a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
-  if (a.boundary_m < a.footprint_radius_m)
+  if (in.params.require_room && a.boundary_m < a.footprint_radius_m)
     a.failures.push_back(text("the robot needs %.2f m all round, %.2f m to an edge or drop-off",
                               a.footprint_radius_m, a.boundary_m));
   if (a.hazard_m < in.params.cable_clearance_m)
@@ -260,23 +265,19 @@ double centre_px2(const PlaneGrid& grid, const CellPlane& cell) {
 }
 
 std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& all) {
-  if (all.empty()) return "the largest traversable region is empty";
+  if (all.empty()) return "no cell has ground a site could be on";
   int roomy = 0, clear = 0;
   double most_room = 0;
   for (const Candidate& c : all) {
-    roomy += c.a.boundary_m >= c.a.footprint_radius_m;
+    roomy += !in.params.require_room || c.a.boundary_m >= c.a.footprint_radius_m;
     clear += c.a.hazard_m >= in.params.cable_clearance_m;
     most_room = std::max(most_room, c.a.boundary_m);
   }
   if (roomy == 0)
-    return text(
-        "no place in the largest traversable region has room for the robot (%.2f m all "
-        "round; at most %.2f m)",
-        all.front().a.footprint_radius_m, most_room);
-  return text(
-      "of the largest traversable region's %zu cells, %d have room for the robot and %d "
-      "are %.2f m from cables, none both",
-      all.size(), roomy, clear, in.params.cable_clearance_m);
+    return text("no place has room for the robot (%.2f m all round; at most %.2f m)",
+                all.front().a.footprint_radius_m, most_room);
+  return text("of %zu places, %d have room for the robot and %d are %.2f m from cables, none both",
+              all.size(), roomy, clear, in.params.cable_clearance_m);
 }
 
 }  // namespace
@@ -301,7 +302,7 @@ SiteAssessment assess_site(const SiteInputs& in, int row, int col) {
     return a;
   }
   a = measure_room(in, region_obstacles(in, region), region, idx);
-  judge_ground(in, CellPointIndex(in.cloud, in.grid), a);
+  judge_ground(in, CellPointIndex(in.cloud, in.grid, in.skip), a);
   return a;
 }
 
@@ -335,7 +336,7 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     return x.a.clearance_m() > y.a.clearance_m();
   });
   constexpr double kTieM = 1e-6;
-  const CellPointIndex index(in.cloud, in.grid);
+  const CellPointIndex index(in.cloud, in.grid, in.skip);
   std::optional<SiteAssessment> best_refused;
   int unseen = 0, tilted = 0, stepped = 0;  // why the ground was refused
   for (std::size_t first = 0; first < roomy.size();) {
@@ -365,10 +366,12 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     first = last;
   }
   site.reason = text(
-                    "%zu places in the largest traversable region fit the robot, but not the "
-                    "ground under them (%d too little seen, %d tilted, %d not level); with the "
-                    "most room: ",
-                    roomy.size(), unseen, tilted, stepped) +
+                    "no safe place for the robot: of %zu %s, the ground under the footprint "
+                    "was too little seen at %d, tilted at %d and not level at %d; with the "
+                    "most clearance: ",
+                    roomy.size(),
+                    in.params.require_room ? "with room and clear of cables" : "clear of cables",
+                    unseen, tilted, stepped) +
                 best_refused->failures.front();
   return site;
 }

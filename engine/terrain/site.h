@@ -4,6 +4,7 @@
 // picks.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ struct SiteInputs {
   const PointCloud& cloud;  // the points the grid was fitted to
   const std::vector<GroundPoint>& hazards;
   SiteParams params;
+  // One flag per cloud point: left out of the footprint's disc (a cable's
+  // own points); nullptr: every point is ground.
+  const std::vector<std::uint8_t>* skip = nullptr;
 };
 
 // How one cell measures up as a site. Distances are camera x/y metres from
@@ -40,8 +44,8 @@ struct SiteAssessment {
   // the image edge) or drop-off, and to the nearest hazard point.
   double boundary_m = 0;
   double hazard_m = std::numeric_limits<double>::infinity();
-  double footprint_radius_m = 0;  // the room the robot needs all round
-  GroundDiscFit ground;           // the plane under that disc
+  double footprint_radius_m = 0;      // the room the robot needs all round
+  GroundDiscFit ground;               // the plane under that disc
   std::vector<std::string> failures;  // why the robot may not be set down here
 
   bool safe() const { return failures.empty(); }
@@ -56,10 +60,10 @@ struct SiteRecommendation {
 };
 
 // The measures of cell (row, col); a failure for each rule it breaks:
-// on a traversable region, boundary_m >= footprint_radius_m (so the disc
-// lies on that region's acceptable cells with no drop-off inside),
-// hazard_m >= cable_clearance_m, and the disc's plane within max_tilt_deg
-// and max_step_m from at least min_disc_points points.
+// with SiteParams::require_room, boundary_m >= footprint_radius_m (so the
+// disc lies on the site's ground with no drop-off inside), hazard_m >=
+// cable_clearance_m, and the disc's plane within max_tilt_deg and max_step_m
+// from at least min_disc_points points, min_disc_coverage of it seen.
 SiteAssessment assess_site(const SiteInputs& in, int row, int col);
 
 // The safe cell of the largest traversable region with the largest

@@ -17,13 +17,21 @@ struct SiteParams {
   // height x tan(sway) from the point under the winch. 1 deg is the
   // simulated vehicle's sway; a gusty day needs more.
   double sway_deg = 1.0;
-  // The ground the footprint's disc may cover: acceptable cells of the
-  // site's region (true), or (false) any ground but steep cells (over
-  // max_cell_slope_deg) and drop-offs, of which stereo saw at least
-  // min_disc_coverage, the plane fitted over the whole disc then judging it.
-  // The per-cell test rejects much level ground on stereo's structured
-  // noise (issue 11): required everywhere under the disc, it leaves no room.
+  // The ground a site is chosen on and its disc may cover: acceptable cells
+  // of the largest traversable region, the most clearance first (true, the
+  // thesis' order), or (false) any cell with a plane up to
+  // max_cell_slope_deg, bounded by drop-offs and ground never seen, of which
+  // stereo saw at least min_disc_coverage. Either way the plane fitted over
+  // the whole disc then judges the ground under the robot.
   bool room_on_acceptable_cells = false;
+  // Whether the disc must also lie within that ground, with no drop-off
+  // between its cells (the distance to the region's border at least the
+  // disc's radius). Off by default, by measurement (README, "Site
+  // safety"): on mission_default 1-40 it left room almost nowhere (39 of 40
+  // missions refused, the per-cell test rejecting 38 % of flat ground),
+  // while the disc's own plane and steps below, fitted at the robot's
+  // scale, cut the unsafe sites chosen from 18 to 3.
+  bool require_room = false;
   double max_cell_slope_deg = 20;
   double min_disc_coverage = 0.75;
   // The ground under the footprint: the plane fitted to every point in the

@@ -143,14 +143,21 @@ TEST(SiteFootprint, FlatGroundFitsTheRobot) {
   EXPECT_GT(s.ground.points, 10000);
 }
 
-// A corner cell has ground as flat as the centre's, but no room for the robot.
+// A corner cell has ground as flat as the centre's, but most of the
+// footprint's disc lies beyond the image: too little of it was seen; with
+// SiteParams::require_room, there is no room for the robot either.
 TEST(SiteFootprint, ACellTooNearTheEdgeIsRefused) {
   const Analysed a = analyse(testing::SyntheticScene{});
   const SiteAssessment s = assess_site({a.grid, a.trav, a.cloud, {}, SiteParams{}}, 2, 3);
   ASSERT_FALSE(s.safe());
-  EXPECT_NE(s.failures.front().find("the robot needs 0.42 m all round"), std::string::npos)
-      << s.failures.front();
+  EXPECT_NE(s.failures.front().find("stereo saw"), std::string::npos) << s.failures.front();
   EXPECT_LT(s.boundary_m, s.footprint_radius_m);
+  SiteParams room;
+  room.require_room = true;
+  const SiteAssessment r = assess_site({a.grid, a.trav, a.cloud, {}, room}, 2, 3);
+  ASSERT_FALSE(r.safe());
+  EXPECT_NE(r.failures.front().find("the robot needs 0.42 m all round"), std::string::npos)
+      << r.failures.front();
 }
 
 // Cable clearance is a rule, not a trade-off: 0.5 m by default.
@@ -161,11 +168,17 @@ TEST(SiteFootprint, ACableNearerThanTheClearanceRefusesTheCell) {
   const SiteAssessment centre = assess_site(in, 14, 15);
   ASSERT_FALSE(centre.safe());
   EXPECT_NE(centre.failures.back().find("from a cable (keep 0.50 m)"), std::string::npos);
-  // The image is 1.4 m wide at 1.5 m: no place is both 0.42 m from its edge
-  // and 0.5 m from a cable along its middle.
+  // The image is 1.4 m wide at 1.5 m: 0.5 m from the cable along its middle
+  // 79 % of the footprint's disc is in view (75 % needed), but no place is
+  // also 0.42 m from the image's edge.
   const SiteRecommendation site = recommend_site(in);
-  EXPECT_FALSE(site.found);
-  EXPECT_NE(site.reason.find("fits the robot"), std::string::npos) << site.reason;
+  ASSERT_TRUE(site.found) << site.reason;
+  EXPECT_GE(assess_site(in, site.row, site.col).hazard_m, 0.5);
+  SiteParams room;
+  room.require_room = true;
+  const SiteRecommendation none = recommend_site({a.grid, a.trav, a.cloud, cable, room});
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.reason.find("have room for the robot"), std::string::npos) << none.reason;
   SiteParams near;
   near.cable_clearance_m = 0.2;
   const SiteRecommendation ok = recommend_site({a.grid, a.trav, a.cloud, cable, near});
@@ -189,8 +202,7 @@ TEST(SiteFootprint, TiltedGroundIsRefusedAtTouchdown) {
   ASSERT_GE(a.trav.largest_region, 0);
   const SiteRecommendation site = recommend_site({a.grid, a.trav, a.cloud, {}, SiteParams{}});
   EXPECT_FALSE(site.found);
-  EXPECT_NE(site.reason.find("tilts 12.0 deg (limit 10.0 deg)"), std::string::npos)
-      << site.reason;
+  EXPECT_NE(site.reason.find("tilts 12.0 deg (limit 10.0 deg)"), std::string::npos) << site.reason;
   SiteParams steep;
   steep.max_tilt_deg = 15;
   EXPECT_TRUE(recommend_site({a.grid, a.trav, a.cloud, {}, steep}).found);
