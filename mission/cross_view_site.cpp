@@ -1,11 +1,6 @@
 // Cables seen only before the rotation become hazards of the site chosen after it.
 #include "mission/cross_view_site.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-
 #include "engine/analysis/cable_ground.h"
 #include "mission/fused_capture.h"
 #include "mission/robot_cell.h"
@@ -36,59 +31,30 @@ std::vector<GroundPoint> site_cable_hazards(const MissionModel& m) {
   return cross_view_cable_hazards(*m.capture(1), *m.capture(2), *m.cable_views);
 }
 
-namespace {
-
-double nearest_m(const std::vector<GroundPoint>& hazards, const CellPlane& cell) {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const GroundPoint& p : hazards)
-    nearest = std::min(nearest, std::hypot(p.x_m - cell.centroid_x_m, p.y_m - cell.centroid_y_m));
-  return nearest;
+SiteAssessment assess_site_in(const MissionModel& m, const SiteParams& params, int row, int col) {
+  const CaptureOutcome* c = m.site_capture();
+  if (!c) return {};
+  const std::vector<GroundPoint> hazards = site_cable_hazards(m);
+  return assess_site(
+      {c->analysis.grid, c->analysis.traversability, c->capture.cloud, hazards, params}, row, col);
 }
-
-}  // namespace
 
 double nearest_cable_m(const MissionModel& m, int row, int col) {
-  const CaptureOutcome* c = m.site_capture();
-  if (!c) return std::numeric_limits<double>::infinity();
-  return nearest_m(site_cable_hazards(m), c->analysis.grid.at(row, col));
+  return assess_site_in(m, SiteParams{}, row, col).hazard_m;
 }
 
-SiteRecommendation recommend_site_clear_of(const SiteAnalysis& analysis,
-                                           const std::vector<GroundPoint>& hazards,
-                                           double keep_from_cables_m) {
-  const PlaneGrid& grid = analysis.grid;
-  Traversability trav = analysis.traversability;
-  if (keep_from_cables_m > 0 && !hazards.empty() && trav.largest_region >= 0 &&
-      std::size_t(trav.largest_region) < trav.regions.size()) {
-    // The cells too near a cable leave the region (its boundary moves in).
-    std::vector<int>& cells = trav.regions[std::size_t(trav.largest_region)].cells;
-    std::vector<int> kept;
-    for (int idx : cells) {
-      if (nearest_m(hazards, grid.cells[std::size_t(idx)]) >= keep_from_cables_m)
-        kept.push_back(idx);
-      else
-        trav.region_of_cell[std::size_t(idx)] = -1;
-    }
-    if (kept.empty() && !cells.empty()) {
-      SiteRecommendation none;
-      char reason[120];
-      std::snprintf(reason, sizeof reason,
-                    "no cell of the largest traversable region is %.2f m from the cables",
-                    keep_from_cables_m);
-      none.reason = reason;
-      return none;
-    }
-    cells = std::move(kept);
-  }
-  return recommend_site(grid, trav, hazards);
+SiteRecommendation recommend_site_on(const CaptureOutcome& map,
+                                     const std::vector<GroundPoint>& hazards,
+                                     const SiteParams& params) {
+  return recommend_site(
+      {map.analysis.grid, map.analysis.traversability, map.capture.cloud, hazards, params});
 }
 
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,
-                                               double keep_from_cables_m) {
-  return recommend_site_clear_of(
-      second.analysis, cross_view_cable_hazards(first, second, comparison), keep_from_cables_m);
+                                               const SiteParams& params) {
+  return recommend_site_on(second, cross_view_cable_hazards(first, second, comparison), params);
 }
 
 }  // namespace nadir

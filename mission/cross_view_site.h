@@ -28,24 +28,26 @@ std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,
 // missions) cross_view_cable_hazards; empty before both captures.
 std::vector<GroundPoint> site_cable_hazards(const MissionModel& m);
 
+// How site_capture()'s cell (row, col) measures up as a site (assess_site),
+// with site_cable_hazards as the hazards.
+SiteAssessment assess_site_in(const MissionModel& m, const SiteParams& params, int row, int col);
+
 // Distance (m) from the centre of site_capture()'s cell to the nearest of
 // those points; infinity when there is none.
 double nearest_cable_m(const MissionModel& m, int row, int col);
 
-// The recommendation on `analysis`'s grid keeping clear of `hazards`. Cells
-// nearer a cable than keep_from_cables_m (by the measure the site check
-// cautions by) are not recommended: the console must not propose a site
-// and then caution against it.
-SiteRecommendation recommend_site_clear_of(const SiteAnalysis& analysis,
-                                           const std::vector<GroundPoint>& hazards,
-                                           double keep_from_cables_m);
+// The recommendation (recommend_site) on `map`'s grid and cloud keeping
+// clear of `hazards`.
+SiteRecommendation recommend_site_on(const CaptureOutcome& map,
+                                     const std::vector<GroundPoint>& hazards,
+                                     const SiteParams& params);
 
-// The same on `second`'s grid with `second`'s cables plus every cable of
-// `first` that the comparison found in view 1 only (missions recorded
-// before maps were fused).
+// The recommendation on `second`'s grid and cloud with `second`'s cables
+// plus every cable of `first` that the comparison found in view 1 only
+// (missions recorded before maps were fused).
 SiteRecommendation recommend_site_across_views(const CaptureOutcome& first,
                                                const CaptureOutcome& second,
                                                const CableViewComparison& comparison,
-                                               double keep_from_cables_m = 0);
+                                               const SiteParams& params);
 
 }  // namespace nadir

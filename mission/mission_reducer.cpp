@@ -44,7 +44,8 @@ struct Reducer {
     m.fused_map = p.fused_map;
   }
   void operator()(const ev::SiteChosen& c) {
-    m.site = {c.row, c.col, c.by, c.recommended, c.inside_largest_region, c.clearance_m, false};
+    m.site = {c.row,         c.col, c.by,       c.recommended, c.inside_largest_region,
+              c.clearance_m, false, c.failures, c.cable_m};
   }
   void operator()(const ev::SiteOverridden&) { m.site.overridden = true; }
   void operator()(const ev::LowerProgress& l) { m.lower = l; }

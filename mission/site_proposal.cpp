@@ -8,7 +8,7 @@
 namespace nadir {
 
 ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome& second,
-                              CableMatchParams match, double keep_from_cables_m,
+                              CableMatchParams match, const SiteParams& site,
                               std::shared_ptr<const CaptureOutcome> fused_map) {
   ev::SiteProposed p;
   const double yaw_change =
@@ -18,13 +18,12 @@ ev::SiteProposed propose_site(const CaptureOutcome& first, const CaptureOutcome&
   p.cable_views =
       compare_cable_views(first.analysis.cables.cables, second.analysis.cables.cables, match);
   if (fused_map) {
-    p.recommendation = recommend_site_clear_of(
-        fused_map->analysis, cable_hazards(fused_map->analysis.cable_grounds), keep_from_cables_m);
+    p.recommendation =
+        recommend_site_on(*fused_map, cable_hazards(fused_map->analysis.cable_grounds), site);
     p.fused_map = std::move(fused_map);
     p.has_fused_map = true;
   } else {
-    p.recommendation =
-        recommend_site_across_views(first, second, p.cable_views, keep_from_cables_m);
+    p.recommendation = recommend_site_across_views(first, second, p.cable_views, site);
   }
   return p;
 }

@@ -193,7 +193,7 @@ SiteAnalysis analyze_fused_cloud(const FusedCloud& fused, const AnalysisParams& 
   result.grid = fit_plane_grid(fused.cloud, terrain, ws.planes);
   result.timings.planes_ms = step.elapsed_ms();
   result.cable_grounds = std::move(cables);
-  judge_ground(result, terrain, ws);
+  judge_ground(result, {fused.cloud, nullptr}, terrain, params.site, ws);
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;
   return result;

@@ -9,13 +9,15 @@
 #include "engine/common/stopwatch.h"
 
 namespace nadir {
-void judge_ground(SiteAnalysis& result, const TerrainParams& terrain, AnalysisWorkspace& ws) {
+void judge_ground(SiteAnalysis& result, const GroundPoints& ground, const TerrainParams& terrain,
+                  const SiteParams& site, AnalysisWorkspace& ws) {
   Stopwatch step;
   result.traversability = analyze_traversability(result.grid, terrain, ws.traversability);
   result.timings.traversability_ms = step.elapsed_ms();
   step.restart();
-  result.site =
-      recommend_site(result.grid, result.traversability, cable_hazards(result.cable_grounds));
+  const std::vector<GroundPoint> hazards = cable_hazards(result.cable_grounds);
+  result.site = recommend_site(
+      {result.grid, result.traversability, ground.cloud, hazards, site, ground.skip});
   result.timings.site_ms += step.elapsed_ms();
 }
 
@@ -48,7 +50,9 @@ SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params
   step.restart();
   result.cable_grounds = locate_cables(cloud, result.grid, result.cables.cables);
   result.timings.site_ms = step.elapsed_ms();
-  judge_ground(result, params.terrain, ws);
+  // The footprint's disc is fitted to the ground's points, not the cables'.
+  judge_ground(result, {cloud, result.cable_points > 0 ? &flags : nullptr}, params.terrain,
+               params.site, ws);
   result.timings.total_ms = total.elapsed_ms();
   result.timings.total_cpu_ms = thread_cpu_ms() - cpu0;
   return result;

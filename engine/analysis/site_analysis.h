@@ -64,9 +64,18 @@ struct AnalysisWorkspace {
   std::vector<std::uint8_t> cable_points;  // one flag per point: a cable's own
 };
 
+// The points the ground's planes were fitted to: a cloud, less the points
+// flagged in `skip` (one flag per point) when there is one.
+struct GroundPoints {
+  const PointCloud& cloud;
+  const std::vector<std::uint8_t>* skip = nullptr;
+};
+
 // The stages after the planes, on result.grid: traversability, then the
-// site clear of result.cable_grounds (timed into result.timings).
-void judge_ground(SiteAnalysis& result, const TerrainParams& terrain, AnalysisWorkspace& ws);
+// site clear of result.cable_grounds, its footprint judged on `ground`
+// (timed into result.timings).
+void judge_ground(SiteAnalysis& result, const GroundPoints& ground, const TerrainParams& terrain,
+                  const SiteParams& site, AnalysisWorkspace& ws);
 
 // With workspace == nullptr the call uses a workspace of its own (fresh memory).
 SiteAnalysis analyze_cloud(const PointCloud& cloud, const AnalysisParams& params,

@@ -130,10 +130,13 @@ BENCHMARK(BM_Warm_Traversability)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
 void BM_Warm_Site(benchmark::State& state) {
   const AnalysisParams params;
-  const SiteAnalysis a = analyze_cloud(dense_cloud(), params);
+  const PointCloud& cloud = dense_cloud();
+  const SiteAnalysis a = analyze_cloud(cloud, params);
   const std::vector<GroundPoint> hazards = cable_hazards(a.cable_grounds);
-  measure(state, "warm_site",
-          [&] { benchmark::DoNotOptimize(recommend_site(a.grid, a.traversability, hazards)); });
+  measure(state, "warm_site", [&] {
+    benchmark::DoNotOptimize(
+        recommend_site({a.grid, a.traversability, cloud, hazards, params.site}));
+  });
 }
 BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 

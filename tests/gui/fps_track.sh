@@ -23,7 +23,7 @@ start_xvfb
 one_run() {  # one_run BINARY: prints the FPS at Track
   NADIR=$1
   DB=$TMP/fps-$RANDOM.db
-  start_nadir --db "$DB" --seed 1
+  start_nadir --db "$DB" --seed 2
   wait_state Idle
   key Return
   wait_state ChooseSite

@@ -40,7 +40,7 @@ start_xvfb
 # The vehicle panel's values as drawn, for gui_replay to compare its replay with.
 export NADIR_PANEL_TRACE=$ART/live-vehicle-panel.txt
 rm -f "$NADIR_PANEL_TRACE"
-start_nadir --db "$DB" --seed 1
+start_nadir --db "$DB" --seed 2
 wait_state Idle
 MISSION=$(title)
 MISSION=${MISSION##* mission }

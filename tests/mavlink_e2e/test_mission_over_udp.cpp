@@ -21,6 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kCli = std::string(NADIR_BIN_DIR) + "/nadir-cli";
+// mission_default's seed 1 has no place with room for the robot's footprint
+// and margin (the mission says so and stops); seed 2 has one.
+const std::string kSeed = "2";
 
 class MissionOverUdp : public CliTest {
  protected:
@@ -38,6 +41,7 @@ class MissionOverUdp : public CliTest {
   std::vector<std::string> mission_args(int port, const std::string& db, const std::string& json) {
     return {kCli,        "mission",
             "--sim",     "--auto",
+            "--seed",    kSeed,
             "--vehicle", "udp://127.0.0.1:" + std::to_string(port),
             "--db",      (dir_ / db).string(),
             "--json",    (dir_ / json).string()};
@@ -46,14 +50,14 @@ class MissionOverUdp : public CliTest {
 
 TEST_F(MissionOverUdp, ReachesDoneWithTheSameSiteAndTrackAsInProcess) {
   const int port = free_udp_port();
-  Process vehicle({kCli, "sim-vehicle", "--mavlink", "udp://127.0.0.1:" + std::to_string(port),
-                   "--lockstep", "--duration-s", "600"},
+  Process vehicle({kCli, "sim-vehicle", "--seed", kSeed, "--mavlink",
+                   "udp://127.0.0.1:" + std::to_string(port), "--lockstep", "--duration-s", "600"},
                   dir_ / "vehicle.out", dir_ / "vehicle.err");
   ASSERT_TRUE(vehicle.started());
   Process linked(mission_args(port, "linked.db", "linked.json"), dir_ / "linked.out",
                  dir_ / "linked.err");
-  Process local({kCli, "mission", "--sim", "--auto", "--db", (dir_ / "local.db").string(), "--json",
-                 (dir_ / "local.json").string()},
+  Process local({kCli, "mission", "--sim", "--auto", "--seed", kSeed, "--db",
+                 (dir_ / "local.db").string(), "--json", (dir_ / "local.json").string()},
                 dir_ / "local.out", dir_ / "local.err");
   ASSERT_EQ(linked.wait(400), 0) << slurp(dir_ / "linked.err");
   ASSERT_EQ(local.wait(400), 0) << slurp(dir_ / "local.err");
@@ -123,8 +127,8 @@ std::string between(const std::string& text, const std::string& from, const std:
 
 TEST_F(MissionOverUdp, HoldsThroughALinkLossMidLowerAndResumes) {
   const int port = free_udp_port();
-  Process vehicle({kCli, "sim-vehicle", "--mavlink", "udp://127.0.0.1:" + std::to_string(port),
-                   "--duration-s", "600"},
+  Process vehicle({kCli, "sim-vehicle", "--seed", kSeed, "--mavlink",
+                   "udp://127.0.0.1:" + std::to_string(port), "--duration-s", "600"},
                   dir_ / "vehicle.out", dir_ / "vehicle.err");
   ASSERT_TRUE(vehicle.started());
   Process mission(mission_args(port, "m.db", "m.json"), dir_ / "m.out", dir_ / "m.err");
