@@ -82,6 +82,11 @@ struct CellConfusion {
 struct SafeCentres {
   int in_view = -1, safe_in_view = -1;
   int analysed = -1, safe_analysed = -1;
+  // For a refusal: truly safe centres in view with the disc the tool keeps
+  // (footprint, margin and sway), so that a refusal the margin explains is
+  // told from one it does not.
+  double tool_disc_m = kNaN;
+  int safe_in_view_tool_disc = -1;
 };
 
 struct SiteRow {
@@ -229,6 +234,13 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams
   if (const CaptureOutcome* c2 = m.capture(2)) {
     r.centres = safe_centres(*world, rule, *c2);
     r.cells = cell_confusion(*world, rule, *c2);
+    if (r.refused()) {
+      SiteTruthRule tool_disc = rule;
+      tool_disc.disc_radius_m = params.site.footprint_radius_m(median_z_m(c2->capture.cloud));
+      const SafeCentres wide = safe_centres(*world, tool_disc, *c2);
+      r.centres.tool_disc_m = tool_disc.disc_radius_m;
+      r.centres.safe_in_view_tool_disc = wide.safe_in_view;
+    }
   }
   for (int view = 1; view <= 2; ++view)
     if (const CaptureOutcome* c = m.capture(view))
@@ -254,7 +266,9 @@ std::string refusal_text(const SiteRow& r) {
   if (!r.refused()) return "";
   if (r.centres.safe_in_view < 0) return "unknown";
   if (r.centres.safe_in_view == 0) return "correct";
-  return r.centres.safe_analysed > 0 ? "false" : "false (left band only)";
+  const std::string verdict = r.centres.safe_analysed > 0 ? "false" : "false (left band only)";
+  return r.centres.safe_in_view_tool_disc == 0 ? verdict + ", correct with the tool's disc"
+                                               : verdict;
 }
 
 void print_header() {
@@ -281,6 +295,8 @@ void print_row(const SiteRow& r) {
 struct Totals {
   int missions = 0, chosen = 0, safe = 0, under_cable = 0, tilted = 0;
   int refusals = 0, correct_refusals = 0, false_in_view = 0, false_analysed = 0;
+  int correct_with_tool_disc = 0;  // refusals with no safe centre for the tool's disc
+  double tool_disc_m = kNaN;
   int tool_saw_no_cable = 0;     // a true elevated cable, none seen by the tool
   std::vector<double> errors_m;  // tool - truth where both are finite
   double median_error_m = kNaN, p95_abs_error_m = kNaN;
@@ -297,6 +313,8 @@ void add_refusal(const SiteRow& r, Totals* t) {
   t->correct_refusals += r.centres.safe_in_view == 0;
   t->false_in_view += r.centres.safe_in_view > 0;
   t->false_analysed += r.centres.safe_analysed > 0;
+  t->correct_with_tool_disc += r.centres.safe_in_view_tool_disc == 0;
+  if (std::isfinite(r.centres.tool_disc_m)) t->tool_disc_m = r.centres.tool_disc_m;
 }
 
 void add_cable_error(const SiteRow& r, Totals* t) {
@@ -411,6 +429,9 @@ void print_totals(const Totals& t, const SiteTruthRule& rule, bool list_unsafe) 
   std::printf(
       "refusals (no_safe_site): %d: correct %d, false %d in view (%d in the analysed part)\n",
       t.refusals, t.correct_refusals, t.false_in_view, t.false_analysed);
+  if (t.refusals > 0 && std::isfinite(t.tool_disc_m))
+    std::printf("  judged with the tool's disc (%.2f m: footprint, margin and sway): correct %d\n",
+                t.tool_disc_m, t.correct_with_tool_disc);
   print_cable_error(t);
   print_confusion(t.cells);
   print_flat_cells(t.flat_cells, list_unsafe);
@@ -475,6 +496,7 @@ nlohmann::json row_json(const SiteRow& r) {
           {"safe_centres_in_view", r.centres.safe_in_view},
           {"candidate_centres_analysed", r.centres.analysed},
           {"safe_centres_analysed", r.centres.safe_analysed},
+          {"safe_centres_in_view_tool_disc", r.centres.safe_in_view_tool_disc},
           {"cells", confusion_json(r.cells)},
           {"cells_both_views", flat_cells_json(r.flat_cells)},
           {"cells_fused_map", flat_cells_json(r.map_cells)}};
@@ -490,6 +512,7 @@ nlohmann::json totals_json(const Totals& t) {
           {"refusals", t.refusals},
           {"correct_refusals", t.correct_refusals},
           {"false_refusals_in_view", t.false_in_view},
+          {"correct_refusals_with_tool_disc", t.correct_with_tool_disc},
           {"false_refusals_in_analysed_part", t.false_analysed},
           {"cable_error_sites", t.errors_m.size()},
           {"cable_error_median_m", finite_or_null(t.median_error_m)},

@@ -138,7 +138,10 @@ std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid&
 std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds) {
   std::vector<GroundPoint> hazards;
   for (const CableGround& g : grounds)
-    hazards.insert(hazards.end(), g.below_m.begin(), g.below_m.end());
+    for (GroundPoint p : g.below_m) {
+      p.height_m = g.height_m;
+      hazards.push_back(p);
+    }
   return hazards;
 }
 

@@ -203,9 +203,16 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   const Point2 centre = cell_centre(in.grid, cell);
   a.boundary_m = distance_m(centre, obstacles);
   double d2 = std::numeric_limits<double>::infinity();
-  for (const GroundPoint& h : in.hazards)
-    d2 = std::min(
-        d2, (centre[0] - h.x_m) * (centre[0] - h.x_m) + (centre[1] - h.y_m) * (centre[1] - h.y_m));
+  const double sway = std::tan(in.params.sway_deg * M_PI / 180);
+  for (const GroundPoint& h : in.hazards) {
+    const double h2 =
+        (centre[0] - h.x_m) * (centre[0] - h.x_m) + (centre[1] - h.y_m) * (centre[1] - h.y_m);
+    d2 = std::min(d2, h2);
+    // At the cable's height the line may stand (uav height - cable height) x
+    // tan(sway) off the vertical, towards the cable.
+    const double off_m = std::max(0.0, cell.centroid_z_m - h.height_m) * sway;
+    a.tether_m = std::min(a.tether_m, std::sqrt(h2) - off_m);
+  }
   a.hazard_m = std::sqrt(d2);
   a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
   if (in.params.require_room && a.boundary_m < a.footprint_radius_m)
@@ -214,6 +221,10 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   if (a.hazard_m < in.params.cable_clearance_m)
     a.failures.push_back(
         text("%.2f m from a cable (keep %.2f m)", a.hazard_m, in.params.cable_clearance_m));
+  else if (a.tether_m < in.params.cable_clearance_m)
+    a.failures.push_back(
+        text("the tether, swaying %.1f deg, passes %.2f m from a cable (keep %.2f m)",
+             in.params.sway_deg, a.tether_m, in.params.cable_clearance_m));
   return a;
 }
 
@@ -270,7 +281,8 @@ std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& a
   double most_room = 0;
   for (const Candidate& c : all) {
     roomy += !in.params.require_room || c.a.boundary_m >= c.a.footprint_radius_m;
-    clear += c.a.hazard_m >= in.params.cable_clearance_m;
+    clear +=
+        c.a.hazard_m >= in.params.cable_clearance_m && c.a.tether_m >= in.params.cable_clearance_m;
     most_room = std::max(most_room, c.a.boundary_m);
   }
   if (roomy == 0)

@@ -21,6 +21,7 @@ namespace nadir {
 // frame metres.
 struct GroundPoint {
   double x_m = 0, y_m = 0;
+  double height_m = 0;  // of what stands there above the ground (a cable's)
 };
 
 // What the site choice looks at.
@@ -44,6 +45,10 @@ struct SiteAssessment {
   // the image edge) or drop-off, and to the nearest hazard point.
   double boundary_m = 0;
   double hazard_m = std::numeric_limits<double>::infinity();
+  // The least 3D distance from the lowering line, swaying within
+  // SiteParams::sway_deg of vertical below the UAV (at the cell's depth
+  // above the ground), to a hazard at its height.
+  double tether_m = std::numeric_limits<double>::infinity();
   double footprint_radius_m = 0;      // the room the robot needs all round
   GroundDiscFit ground;               // the plane under that disc
   std::vector<std::string> failures;  // why the robot may not be set down here

@@ -168,12 +168,28 @@ TEST(SiteFootprint, ACableNearerThanTheClearanceRefusesTheCell) {
   const SiteAssessment centre = assess_site(in, 14, 15);
   ASSERT_FALSE(centre.safe());
   EXPECT_NE(centre.failures.back().find("from a cable (keep 0.50 m)"), std::string::npos);
-  // The image is 1.4 m wide at 1.5 m: 0.5 m from the cable along its middle
-  // 79 % of the footprint's disc is in view (75 % needed), but no place is
-  // also 0.42 m from the image's edge.
-  const SiteRecommendation site = recommend_site(in);
+  // The image is 1.4 m wide at 1.5 m. 0.5 m from a cable along its middle
+  // 79 % of the footprint's disc is in view (75 % needed), but the tether,
+  // swaying 1 deg, passes a cable on the ground 1.5 m x tan 1 deg = 0.026 m
+  // nearer: no place is both.
+  const SiteRecommendation swaying = recommend_site(in);
+  EXPECT_FALSE(swaying.found);
+  EXPECT_NE(swaying.reason.find("too little seen"), std::string::npos) << swaying.reason;
+  // A cell 0.54 m from the cable, on a gusty day (3 deg: 0.079 m).
+  SiteParams gusty;
+  gusty.sway_deg = 3;
+  const SiteAssessment beside = assess_site({a.grid, a.trav, a.cloud, cable, gusty}, 14, 26);
+  ASSERT_GE(beside.hazard_m, 0.5);
+  ASSERT_LT(beside.hazard_m, 0.5 + 0.079);
+  EXPECT_NEAR(beside.tether_m, beside.hazard_m - 1.5 * std::tan(3 * M_PI / 180), 0.005);
+  ASSERT_FALSE(beside.failures.empty());
+  EXPECT_NE(beside.failures.front().find("the tether, swaying 3.0 deg, passes"), std::string::npos)
+      << beside.failures.front();
+  SiteParams still;
+  still.sway_deg = 0;
+  const SiteRecommendation site = recommend_site({a.grid, a.trav, a.cloud, cable, still});
   ASSERT_TRUE(site.found) << site.reason;
-  EXPECT_GE(assess_site(in, site.row, site.col).hazard_m, 0.5);
+  EXPECT_GE(assess_site({a.grid, a.trav, a.cloud, cable, still}, site.row, site.col).hazard_m, 0.5);
   SiteParams room;
   room.require_room = true;
   const SiteRecommendation none = recommend_site({a.grid, a.trav, a.cloud, cable, room});
