@@ -1,6 +1,8 @@
 // Cables seen only before the rotation become hazards of the site chosen after it.
 #include "mission/cross_view_site.h"
 
+#include <limits>
+
 #include "engine/analysis/cable_ground.h"
 #include "mission/fused_capture.h"
 #include "mission/robot_cell.h"
@@ -40,7 +42,9 @@ SiteAssessment assess_site_in(const MissionModel& m, const SiteParams& params, i
 }
 
 double nearest_cable_m(const MissionModel& m, int row, int col) {
-  return assess_site_in(m, SiteParams{}, row, col).hazard_m;
+  const CaptureOutcome* c = m.site_capture();
+  if (!c) return std::numeric_limits<double>::infinity();
+  return nearest_hazard_m(c->analysis.grid, row, col, site_cable_hazards(m));
 }
 
 SiteRecommendation recommend_site_on(const CaptureOutcome& map,

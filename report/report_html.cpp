@@ -6,13 +6,14 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "engine/common/string_printf.h"
+
 namespace nadir {
 
 std::string report_fmt(const char* format, ...) {
-  char text[512];
   va_list args;
   va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
+  std::string text = string_vprintf(format, args);
   va_end(args);
   return text;
 }

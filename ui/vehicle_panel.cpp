@@ -4,11 +4,11 @@
 #include <imgui.h>
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
+#include "engine/common/string_printf.h"
 #include "mission/alarm_keys.h"
 #include "ui/style.h"
 
@@ -21,16 +21,6 @@ bool alarm_open(const MissionModel& m, const char* key) {
   return false;
 }
 
-std::string text(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string text(const char* fmt, ...) {
-  char out[128];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(out, sizeof out, fmt, args);
-  va_end(args);
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> vehicle_rows(const MissionModel& m) {
@@ -38,14 +28,14 @@ std::vector<std::pair<std::string, std::string>> vehicle_rows(const MissionModel
   const VehicleState& v = m.vehicle;
   const double yaw_error = std::remainder(v.pose.yaw_deg - v.commanded_yaw_deg, 360.0);
   return {
-      {"Altitude", text("%.2f m", v.pose.altitude_m)},
-      {"Yaw", text("%.1f deg", v.pose.yaw_deg)},
-      {"Commanded yaw", text("%.1f deg (error %.1f)", v.commanded_yaw_deg, yaw_error)},
-      {"Roll / pitch", text("%.1f / %.1f deg", v.pose.roll_deg, v.pose.pitch_deg)},
-      {"Position", text("E %.2f  N %.2f m", v.pose.east_m, v.pose.north_m)},
-      {"Tether out", text("%.2f m", v.pose.tether_m)},
+      {"Altitude", string_printf("%.2f m", v.pose.altitude_m)},
+      {"Yaw", string_printf("%.1f deg", v.pose.yaw_deg)},
+      {"Commanded yaw", string_printf("%.1f deg (error %.1f)", v.commanded_yaw_deg, yaw_error)},
+      {"Roll / pitch", string_printf("%.1f / %.1f deg", v.pose.roll_deg, v.pose.pitch_deg)},
+      {"Position", string_printf("E %.2f  N %.2f m", v.pose.east_m, v.pose.north_m)},
+      {"Tether out", string_printf("%.2f m", v.pose.tether_m)},
       {"Robot", v.robot_on_ground ? "on the ground" : "on the UAV / hanging"},
-      {"Telemetry age", text("%.1f s", std::max(0.0, m.t_s - m.vehicle_t_s))},
+      {"Telemetry age", string_printf("%.1f s", std::max(0.0, m.t_s - m.vehicle_t_s))},
   };
 }
 
@@ -76,7 +66,8 @@ void VehiclePanel::draw(const MissionModel& m, const Rect& r) {
       if (name != "Telemetry age") line += name + ": " + value + "; ";
     if (line != last_traced_) {
       last_traced_ = line;
-      std::ofstream(trace_path_, std::ios::app) << text("%.17g", m.t_s) << " " << line << "\n";
+      std::ofstream(trace_path_, std::ios::app)
+          << string_printf("%.17g", m.t_s) << " " << line << "\n";
     }
   }
   ImGui::Separator();
@@ -91,7 +82,8 @@ void VehiclePanel::draw(const MissionModel& m, const Rect& r) {
         kDimText, "  %s %s%s, %.0f msg/s, %.0f %% lost, heartbeat %s",
         v.link.mode.empty() ? "--" : v.link.mode.c_str(), v.link.armed ? "armed" : "disarmed",
         v.link.guided ? "" : " (not guided)", v.link.message_rate_hz, v.link.loss_percent,
-        v.link.heartbeat_age_s < 0 ? "never" : text("%.1f s ago", v.link.heartbeat_age_s).c_str());
+        v.link.heartbeat_age_s < 0 ? "never"
+                                   : string_printf("%.1f s ago", v.link.heartbeat_age_s).c_str());
   }
   status("Stereo", !alarm_open(m, alarm_key::kCaptureFailed), "ok", "capture failed");
   status("Nadir camera", !alarm_open(m, alarm_key::kCameraLost), "ok", "lost");

@@ -475,27 +475,26 @@ void support_planes(PlaneGrid& grid, const TerrainParams& params,
     cell.support_slope_deg = cell.slope_deg;
     cell.support_slope_sigma_deg = cell.slope_sigma_deg;
     if (radius == 0) continue;
+    // The moments of the valid cells within the radius, twice: for their
+    // common mean, then their scatter about it.
+    const auto for_each_support = [&](auto visit) {
+      for (int dr = -radius; dr <= radius; ++dr)
+        for (int dc = -radius; dc <= radius; ++dc) {
+          const CellPlane& o = grid.at(cell.row + dr, cell.col + dc);
+          if (o.valid)
+            visit(moments[std::size_t(o.row) * std::size_t(grid.cols) + std::size_t(o.col)]);
+        }
+    };
     double n = 0, sx = 0, sy = 0, sz = 0;
-    for (int dr = -radius; dr <= radius; ++dr)
-      for (int dc = -radius; dc <= radius; ++dc) {
-        const CellPlane& o = grid.at(cell.row + dr, cell.col + dc);
-        if (!o.valid) continue;
-        const Moments& m =
-            moments[std::size_t(o.row) * std::size_t(grid.cols) + std::size_t(o.col)];
-        n += m.n, sx += m.n * m.mx, sy += m.n * m.my, sz += m.n * m.mz;
-      }
+    for_each_support(
+        [&](const Moments& m) { n += m.n, sx += m.n * m.mx, sy += m.n * m.my, sz += m.n * m.mz; });
     const double mx = sx / n, my = sy / n, mz = sz / n;
     double cxx = 0, cxy = 0, cyy = 0, cxz = 0, cyz = 0;
-    for (int dr = -radius; dr <= radius; ++dr)
-      for (int dc = -radius; dc <= radius; ++dc) {
-        const CellPlane& o = grid.at(cell.row + dr, cell.col + dc);
-        if (!o.valid) continue;
-        const Moments& m =
-            moments[std::size_t(o.row) * std::size_t(grid.cols) + std::size_t(o.col)];
-        const double dx = m.mx - mx, dy = m.my - my, dz = m.mz - mz;
-        cxx += m.cxx + m.n * dx * dx, cxy += m.cxy + m.n * dx * dy, cyy += m.cyy + m.n * dy * dy;
-        cxz += m.cxz + m.n * dx * dz, cyz += m.cyz + m.n * dy * dz;
-      }
+    for_each_support([&](const Moments& m) {
+      const double dx = m.mx - mx, dy = m.my - my, dz = m.mz - mz;
+      cxx += m.cxx + m.n * dx * dx, cxy += m.cxy + m.n * dx * dy, cyy += m.cyy + m.n * dy * dy;
+      cxz += m.cxz + m.n * dx * dz, cyz += m.cyz + m.n * dy * dz;
+    });
     const double det = cxx * cyy - cxy * cxy;
     if (!(det > 0)) continue;
     const double a = (cxz * cyy - cyz * cxy) / det, b = (cyz * cxx - cxz * cxy) / det;

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <limits>
 #include <optional>
 
+#include "engine/common/string_printf.h"
 #include "engine/terrain/cell_geometry.h"
 
 namespace nadir {
@@ -20,16 +20,6 @@ using Point2 = std::array<double, 2>;
 struct Segment {
   Point2 p, q;
 };
-
-std::string text(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string text(const char* fmt, ...) {
-  char buf[256];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
 
 // Squared distances throughout: one square root per cell at the end.
 double distance2_to_segment_m2(const Point2& x, const Segment& s) {
@@ -202,29 +192,27 @@ SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& ob
   a.region = region;
   const Point2 centre = cell_centre(in.grid, cell);
   a.boundary_m = distance_m(centre, obstacles);
-  double d2 = std::numeric_limits<double>::infinity();
   const double sway = std::tan(in.params.sway_deg * M_PI / 180);
   for (const GroundPoint& h : in.hazards) {
-    const double h2 =
-        (centre[0] - h.x_m) * (centre[0] - h.x_m) + (centre[1] - h.y_m) * (centre[1] - h.y_m);
-    d2 = std::min(d2, h2);
+    const double d_m = std::hypot(centre[0] - h.x_m, centre[1] - h.y_m);
+    a.hazard_m = std::min(a.hazard_m, d_m);
     // At the cable's height the line may stand (uav height - cable height) x
     // tan(sway) off the vertical, towards the cable.
     const double off_m = std::max(0.0, cell.centroid_z_m - h.height_m) * sway;
-    a.tether_m = std::min(a.tether_m, std::sqrt(h2) - off_m);
+    a.tether_m = std::min(a.tether_m, d_m - off_m);
   }
-  a.hazard_m = std::sqrt(d2);
   a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
   if (in.params.require_room && a.boundary_m < a.footprint_radius_m)
-    a.failures.push_back(text("the robot needs %.2f m all round, %.2f m to an edge or drop-off",
-                              a.footprint_radius_m, a.boundary_m));
-  if (a.hazard_m < in.params.cable_clearance_m)
     a.failures.push_back(
-        text("%.2f m from a cable (keep %.2f m)", a.hazard_m, in.params.cable_clearance_m));
+        string_printf("the robot needs %.2f m all round, %.2f m to an edge or drop-off",
+                      a.footprint_radius_m, a.boundary_m));
+  if (a.hazard_m < in.params.cable_clearance_m)
+    a.failures.push_back(string_printf("%.2f m from a cable (keep %.2f m)", a.hazard_m,
+                                       in.params.cable_clearance_m));
   else if (a.tether_m < in.params.cable_clearance_m)
     a.failures.push_back(
-        text("the tether, swaying %.1f deg, passes %.2f m from a cable (keep %.2f m)",
-             in.params.sway_deg, a.tether_m, in.params.cable_clearance_m));
+        string_printf("the tether, swaying %.1f deg, passes %.2f m from a cable (keep %.2f m)",
+                      in.params.sway_deg, a.tether_m, in.params.cable_clearance_m));
   return a;
 }
 
@@ -244,24 +232,26 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
   a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
                              p.step_bin_m);
   if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
-    a.failures.push_back(text("%d points under the footprint (at least %d needed)", a.ground.points,
-                              p.min_disc_points));
+    a.failures.push_back(string_printf("%d points under the footprint (at least %d needed)",
+                                       a.ground.points, p.min_disc_points));
     return;
   }
   const double coverage = disc_coverage(in.grid, cell, a.footprint_radius_m, a.ground.points);
   if (!p.room_on_acceptable_cells && coverage < p.min_disc_coverage) {
-    a.failures.push_back(
-        text("stereo saw %.0f%% of the ground under the footprint (at least %.0f%% needed)",
-             100 * coverage, 100 * p.min_disc_coverage));
+    a.failures.push_back(string_printf(
+        "stereo saw %.0f%% of the ground under the footprint (at least %.0f%% needed)",
+        100 * coverage, 100 * p.min_disc_coverage));
     return;
   }
   if (!a.ground.fitted) return;  // judged by room alone (SiteParams::clearance_only)
   if (a.ground.tilt_deg > p.max_tilt_deg)
-    a.failures.push_back(text("the ground under the footprint tilts %.1f deg (limit %.1f deg)",
-                              a.ground.tilt_deg, p.max_tilt_deg));
+    a.failures.push_back(
+        string_printf("the ground under the footprint tilts %.1f deg (limit %.1f deg)",
+                      a.ground.tilt_deg, p.max_tilt_deg));
   if (a.ground.step_m > p.max_step_m)
-    a.failures.push_back(text("the ground under the footprint is %.3f m off level (limit %.3f m)",
-                              a.ground.step_m, p.max_step_m));
+    a.failures.push_back(
+        string_printf("the ground under the footprint is %.3f m off level (limit %.3f m)",
+                      a.ground.step_m, p.max_step_m));
 }
 
 struct Candidate {
@@ -286,10 +276,11 @@ std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& a
     most_room = std::max(most_room, c.a.boundary_m);
   }
   if (roomy == 0)
-    return text("no place has room for the robot (%.2f m all round; at most %.2f m)",
-                all.front().a.footprint_radius_m, most_room);
-  return text("of %zu places, %d have room for the robot and %d are %.2f m from cables, none both",
-              all.size(), roomy, clear, in.params.cable_clearance_m);
+    return string_printf("no place has room for the robot (%.2f m all round; at most %.2f m)",
+                         all.front().a.footprint_radius_m, most_room);
+  return string_printf(
+      "of %zu places, %d have room for the robot and %d are %.2f m from cables, none both",
+      all.size(), roomy, clear, in.params.cable_clearance_m);
 }
 
 }  // namespace
@@ -316,6 +307,16 @@ SiteAssessment assess_site(const SiteInputs& in, int row, int col) {
   a = measure_room(in, region_obstacles(in, region), region, idx);
   judge_ground(in, CellPointIndex(in.cloud, in.grid, in.skip), a);
   return a;
+}
+
+double nearest_hazard_m(const PlaneGrid& grid, int row, int col,
+                        const std::vector<GroundPoint>& hazards) {
+  double nearest = std::numeric_limits<double>::infinity();
+  if (row < 0 || col < 0 || row >= grid.rows || col >= grid.cols) return nearest;
+  const Point2 centre = cell_centre(grid, grid.at(row, col));
+  for (const GroundPoint& h : hazards)
+    nearest = std::min(nearest, std::hypot(centre[0] - h.x_m, centre[1] - h.y_m));
+  return nearest;
 }
 
 SiteRecommendation recommend_site(const SiteInputs& in) {
@@ -377,7 +378,7 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     }
     first = last;
   }
-  site.reason = text(
+  site.reason = string_printf(
                     "no safe place for the robot: of %zu %s, the ground under the footprint "
                     "was too little seen at %d, tilted at %d and not level at %d; with the "
                     "most clearance: ",

@@ -71,6 +71,12 @@ struct SiteRecommendation {
 // from at least min_disc_points points, min_disc_coverage of it seen.
 SiteAssessment assess_site(const SiteInputs& in, int row, int col);
 
+// SiteAssessment::hazard_m alone: from the ground point of cell (row, col)'s
+// central pixel to the nearest hazard; infinity when there is none or the
+// cell is outside the grid.
+double nearest_hazard_m(const PlaneGrid& grid, int row, int col,
+                        const std::vector<GroundPoint>& hazards);
+
 // The safe cell of the largest traversable region with the largest
 // clearance; within 1 micrometre, the one nearer the image centre, then the
 // lower index. When none is safe, found is false and the reason says which
