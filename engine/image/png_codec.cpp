@@ -96,15 +96,18 @@ void set_transforms(PngJob& j, int depth, int color_type) {
 // text chunk's declared length before reading it (this build ignores the
 // chunk malloc limit for them), so a 500-byte file could ask for 2 GB.
 bool chunks_fit(const PngJob& j, std::string& error) {
-  constexpr std::size_t kSignature = 8, kFrame = 12;  // length, type ... CRC
+  constexpr std::size_t kSignature = 8, kHeader = 8, kFrame = 12;  // length, type ... CRC
   const std::span<const std::uint8_t> b = j.bytes;
-  for (std::size_t at = kSignature; at + kFrame <= b.size();) {
+  // A header libpng can read (length and type) is enough for it to allocate,
+  // even when the file ends before the chunk's CRC.
+  for (std::size_t at = kSignature; at + kHeader <= b.size();) {
     const std::size_t length = (std::size_t(b[at]) << 24) | (std::size_t(b[at + 1]) << 16) |
                                (std::size_t(b[at + 2]) << 8) | std::size_t(b[at + 3]);
     const std::string type(reinterpret_cast<const char*>(b.data() + at + 4), 4);
-    if (length > b.size() - at - kFrame) {
+    const std::size_t follow = b.size() - at < kFrame ? 0 : b.size() - at - kFrame;
+    if (b.size() - at < kFrame || length > follow) {
       error = "chunk '" + printable_text(type) + "' at byte " + std::to_string(at) + " claims " +
-              std::to_string(length) + " bytes; only " + std::to_string(b.size() - at - kFrame) +
+              std::to_string(length) + " bytes; only " + std::to_string(follow) +
               " follow (truncated or corrupt file)";
       return false;
     }

@@ -84,6 +84,22 @@ TEST(ImageIo, AChunkLongerThanTheFileIsRefusedWithoutAllocatingIt) {
   EXPECT_NE(image.error().message.find("claims"), std::string::npos) << image.error().message;
 }
 
+// Found by the fuzzer in a later CI run: the file ends after the chunk's
+// length and type, before its CRC, which libpng reads enough of to allocate.
+TEST(ImageIo, AChunkHeaderAtTheFilesEndIsRefusedWithoutAllocatingIt) {
+  std::ifstream in(std::string(NADIR_SOURCE_DIR) +
+                       "/tests/fuzz/seeds/fuzz_image_decoder/text_chunk_without_crc_claims_2gb.png",
+                   std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 134u);
+  const auto image = decode_image(bytes, ImageColor::Bgr, "bomb.png");
+  ASSERT_FALSE(image.ok());
+  EXPECT_NE(image.error().message.find("chunk 'tEXt' at byte 124 claims 1966080037 bytes"),
+            std::string::npos)
+      << image.error().message;
+}
+
 TEST(ImageIo, TheCapIsCheckedOnTheHeader) {
   auto png = encode_png(pattern(100, 100));
   ASSERT_TRUE(png.ok());
