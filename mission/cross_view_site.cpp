@@ -12,7 +12,7 @@ namespace nadir {
 GroundPoint transfer_ground_point(const CaptureOutcome& from, const CaptureOutcome& to,
                                   GroundPoint p) {
   const std::array<double, 3> q = capture_to_capture(from, to).apply(p.x_m, p.y_m, 0);
-  return {q[0], q[1]};
+  return {q[0], q[1], p.height_m};
 }
 
 std::vector<GroundPoint> cross_view_cable_hazards(const CaptureOutcome& first,

@@ -2,6 +2,7 @@
 // both views' cables in, the fused cloud analysed.
 #include "mission/fused_capture.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/analysis/cable_points.h"
@@ -32,17 +33,33 @@ std::vector<std::uint8_t> ground_only(const CaptureOutcome& c, const AnalysisPar
                            params.cables.max_cable_width_m);
 }
 
-// Both views' cables in `second`'s frame: its own, then the first's moved.
+// Both views' cables in `second`'s frame: its own, then the first's moved;
+// a cable both views fitted is one cable, its model the better-supported
+// fit's, its ground both views' (each carried across its own view).
 std::vector<CableGround> both_views_cables(const CaptureOutcome& first,
                                            const CaptureOutcome& second) {
   std::vector<CableGround> cables = second.analysis.cable_grounds;
+  const std::size_t own = cables.size();
   const LevelTransform t = capture_to_capture(first, second);
   for (CableGround g : first.analysis.cable_grounds) {
     for (GroundPoint& p : g.below_m) {
       const std::array<double, 3> q = t.apply(p.x_m, p.y_m, 0);
-      p = {q[0], q[1]};
+      p.x_m = q[0], p.y_m = q[1];
     }
-    cables.push_back(std::move(g));
+    g.line = transformed(g.line, t);
+    const auto same =
+        std::find_if(cables.begin(), cables.begin() + std::ptrdiff_t(own),
+                     [&](const CableGround& c) { return same_cable(c.line, g.line); });
+    if (same == cables.begin() + std::ptrdiff_t(own)) {
+      cables.push_back(std::move(g));
+      continue;
+    }
+    if (g.line.points > same->line.points) {
+      same->line = g.line;
+      same->height_m = g.height_m;
+    }
+    same->below_m.insert(same->below_m.end(), g.below_m.begin(), g.below_m.end());
+    same->elevated_points += g.elevated_points;
   }
   return cables;
 }

@@ -54,6 +54,19 @@ nlohmann::json cable_to_json(const Cable& cable) {
 
 namespace {
 
+// The cable's 3D model: enough to redraw it and measure from it.
+nlohmann::json cable_line_to_json(const CableLine& l) {
+  return {{"point_m", {l.x0_m, l.y0_m}},
+          {"direction", {l.dir_x, l.dir_y}},
+          {"span_m", {l.s_min_m, l.s_max_m}},
+          {"height_coefficients", {l.a, l.b, l.c}},
+          {"height_ends_m", {l.height_at_m(l.s_min_m), l.height_at_m(l.s_max_m)}},
+          {"min_height_m", l.min_height_m()},
+          {"sag_m", l.sag_m},
+          {"rms_m", l.rms_m},
+          {"points", l.points}};
+}
+
 nlohmann::json cable_ground_to_json(const CableGround& g) {
   // At most kMaxGroundPoints of the points under it, evenly spaced along
   // its pixels: enough to redraw and measure it, small in the archive.
@@ -62,7 +75,10 @@ nlohmann::json cable_ground_to_json(const CableGround& g) {
   const std::size_t n = g.below_m.size();
   const std::size_t step = std::max<std::size_t>(1, (n + kMaxGroundPoints - 1) / kMaxGroundPoints);
   for (std::size_t k = 0; k < n; k += step) below.push_back({g.below_m[k].x_m, g.below_m[k].y_m});
-  return {{"height_m", g.height_m}, {"elevated_points", g.elevated_points}, {"below_m", below}};
+  nlohmann::json j = {
+      {"height_m", g.height_m}, {"elevated_points", g.elevated_points}, {"below_m", below}};
+  if (g.line.fitted) j["line"] = cable_line_to_json(g.line);
+  return j;
 }
 
 }  // namespace

@@ -80,6 +80,19 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The ground a cable's line is carried across: the grid's cells and
+// kCableLineReachM all round.
+GroundBox reach_of(const PlaneGrid& grid) {
+  GroundBox b{1e30, -1e30, 1e30, -1e30};
+  for (const CellPlane& c : grid.cells) {
+    if (c.points == 0) continue;
+    b.x_min_m = std::min(b.x_min_m, c.x_min_m), b.x_max_m = std::max(b.x_max_m, c.x_max_m);
+    b.y_min_m = std::min(b.y_min_m, c.y_min_m), b.y_max_m = std::max(b.y_max_m, c.y_max_m);
+  }
+  return {b.x_min_m - kCableLineReachM, b.x_max_m + kCableLineReachM, b.y_min_m - kCableLineReachM,
+          b.y_max_m + kCableLineReachM};
+}
+
 // Where a pixel without a cable point of its own sees the cable: its ray at
 // the cable's median depth (the ground's median depth less the cable's
 // median height), or, with no depth known, the ray's ground shadow.
@@ -97,6 +110,7 @@ CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGr
                    const Cable& cable, double min_height_m) {
   CableGround g;
   std::vector<double> heights, ground_depths;
+  std::vector<CablePoint> own;
   std::vector<PixelRC> without;  // sampled pixels with no cable point near
   for (std::size_t k = 0; k < cable.pixels.size(); k += kStride) {
     const PixelRC px = cable.pixels[k];
@@ -109,7 +123,7 @@ CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGr
       continue;
     }
     const CloudPoint& q = cloud.points[std::size_t(nf.near)];
-    g.below_m.push_back({q.x_m, q.y_m});
+    own.push_back({q.x_m, q.y_m, height});
     heights.push_back(height);
     ground_depths.push_back(cloud.points[std::size_t(nf.far)].z_m);
   }
@@ -119,8 +133,13 @@ CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGr
     g.height_m = median(heights);
     cable_depth_m = median(ground_depths) - g.height_m;
   }
+  g.line = fit_cable_line(own);
+  if (g.line.fitted) g.below_m = sample_cable_line(g.line, reach_of(grid), kCableLineSpacingM);
+  if (!g.below_m.empty()) return g;
+  for (const CablePoint& p : own) g.below_m.push_back({p.x_m, p.y_m, g.height_m});
   for (PixelRC px : without)
     if (auto b = ray_below_cable(grid, px, cable_depth_m)) g.below_m.push_back(*b);
+  for (GroundPoint& p : g.below_m) p.height_m = g.height_m;
   return g;
 }
 
@@ -138,10 +157,7 @@ std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid&
 std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds) {
   std::vector<GroundPoint> hazards;
   for (const CableGround& g : grounds)
-    for (GroundPoint p : g.below_m) {
-      p.height_m = g.height_m;
-      hazards.push_back(p);
-    }
+    hazards.insert(hazards.end(), g.below_m.begin(), g.below_m.end());
   return hazards;
 }
 

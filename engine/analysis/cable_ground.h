@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "engine/analysis/cable_line.h"
 #include "engine/cables/cable_detector.h"
 #include "engine/cloud/point_cloud.h"
 #include "engine/terrain/plane_grid.h"
@@ -14,10 +15,20 @@
 namespace nadir {
 
 struct CableGround {
-  std::vector<GroundPoint> below_m;  // camera x/y under the cable, metres
-  int elevated_points = 0;           // its own points found above the ground (0: see below)
-  double height_m = 0;               // their median height above the ground beside them
+  // Camera x/y under the cable, metres, each with the cable's height there:
+  // its fitted line across the whole view and kCableLineReachM beyond, or
+  // (no line fitted) one point per sampled edge pixel.
+  std::vector<GroundPoint> below_m;
+  int elevated_points = 0;  // its own points found above the ground (0: see below)
+  double height_m = 0;      // their median height above the ground beside them
+  CableLine line;           // fitted to those points
 };
+
+// How far beyond the analysed ground a cable's line is carried: a cable does
+// not end where the view does, and the other view, turned, sees up to a
+// quarter of its width beyond this one's edge.
+inline constexpr double kCableLineReachM = 1.0;
+inline constexpr double kCableLineSpacingM = 0.02;
 
 // A cable point is the nearest point to the camera within a few pixels of
 // an edge pixel, standing at least min_height_m above the farthest point

@@ -11,21 +11,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/analysis/level_transform.h"
 #include "engine/analysis/site_analysis.h"
 
 namespace nadir {
-
-// A level rigid motion between two nadir camera frames (x right, y down the
-// image, z along the optical axis): the yaw is a rotation about z, altitude a
-// shift of z. x' = r00 x + r01 y + tx, y' = r10 x + r11 y + ty, z' = z + tz.
-struct LevelTransform {
-  double r00 = 1, r01 = 0, r10 = 0, r11 = 1;
-  double tx_m = 0, ty_m = 0, tz_m = 0;
-
-  std::array<double, 3> apply(double x_m, double y_m, double z_m) const {
-    return {r00 * x_m + r01 * y_m + tx_m, r10 * x_m + r11 * y_m + ty_m, z_m + tz_m};
-  }
-};
 
 struct FusedCloud {
   // Organised on the canvas; its image holds the points' colours (black

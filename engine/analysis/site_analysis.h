@@ -32,9 +32,10 @@ inline constexpr const char* kAnalysisTotalCovers[] = {"planes", "cables", "trav
 // Raised whenever analyze_cloud may give another result for the same cloud
 // and parameters (2: cable points left out of the planes, cables located by
 // their own points; 3: cables near the baseline, occlusion holes filled as
-// ground, up to 4 cables a view). An archive's stored analysis is checked
-// against a re-analysis only when it was made by this version.
-inline constexpr int kAnalysisVersion = 3;
+// ground, up to 4 cables a view; 4: a cable's hazards are its fitted line
+// across the whole view). An archive's stored analysis is checked against a
+// re-analysis only when it was made by this version.
+inline constexpr int kAnalysisVersion = 4;
 
 struct SiteAnalysis {
   PlaneGrid grid;

@@ -106,10 +106,17 @@ void draw_cable_grounds(cv::Mat& image, const SiteAnalysis& a) {
       if (const auto px = ground_pixel(g, cable.below_m[k], z_sum / n))
         cv::circle(image, *px, 2, overlay_colors::kPrimaryCable, cv::FILLED);
     if (cable.elevated_points <= 0) continue;  // no height measured
-    const auto mid = ground_pixel(g, cable.below_m[cable.below_m.size() / 2], z_sum / n);
+    // The label sits at the middle of what was seen of the cable.
+    const CableLine& l = cable.line;
+    const GroundPoint at =
+        l.fitted ? GroundPoint{l.x0_m, l.y0_m} : cable.below_m[cable.below_m.size() / 2];
+    const auto mid = ground_pixel(g, at, z_sum / n);
     if (!mid) continue;
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f m up", cable.height_m);
+    char text[48];
+    if (l.fitted)
+      std::snprintf(text, sizeof text, "%.2f m up, sags %.2f m", l.min_height_m(), l.sag_m);
+    else
+      std::snprintf(text, sizeof text, "%.2f m up", cable.height_m);
     outlined_text(image, text, {mid->x + 6, mid->y - 6});
   }
 }

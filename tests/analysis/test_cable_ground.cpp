@@ -43,6 +43,21 @@ TEST(CableGround, IsTheVerticalProjectionOfTheCablesOwnPoints) {
   EXPECT_NEAR(x[x.size() / 2], 0.30, 0.01) << "median under the cable";
   EXPECT_NEAR(x[x.size() / 20], 0.30, 0.03) << "5th percentile";
   EXPECT_NEAR(x[x.size() * 19 / 20], 0.30, 0.03) << "95th percentile";
+  ASSERT_TRUE(g.line.fitted);
+  EXPECT_NEAR(g.line.min_height_m(), 0.6, 0.03);
+  EXPECT_NEAR(std::abs(g.line.dir_y), 1.0, 1e-3) << "along the image columns";
+  EXPECT_LT(std::abs(g.line.sag_m), 0.02) << "a straight synthetic cable";
+  // The line is carried across the analysed ground and kCableLineReachM
+  // beyond it: the cable does not end where its points do.
+  double y_min = 1e9, y_max = -1e9, ground_y_min = 1e9, ground_y_max = -1e9;
+  for (const GroundPoint& p : g.below_m)
+    y_min = std::min(y_min, p.y_m), y_max = std::max(y_max, p.y_m);
+  for (const CellPlane& c : s.analysis.grid.cells)
+    if (c.points > 0)
+      ground_y_min = std::min(ground_y_min, c.y_min_m),
+      ground_y_max = std::max(ground_y_max, c.y_max_m);
+  EXPECT_NEAR(y_min, ground_y_min - kCableLineReachM, kCableLineSpacingM);
+  EXPECT_NEAR(y_max, ground_y_max + kCableLineReachM, kCableLineSpacingM);
 }
 
 // Invisible to stereo (holes where it is): nothing stands out, so its edge

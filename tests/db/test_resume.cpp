@@ -30,7 +30,8 @@ namespace {
 using test::RawDb;
 using test::TempDir;
 
-constexpr std::uint64_t kSeed = 3;
+// A seed the scripted mission completes (seed 3 is refused a site).
+constexpr std::uint64_t kSeed = 2;
 constexpr double kTickS = 0.1;
 
 MissionConfig auto_config() {
@@ -53,6 +54,7 @@ void drive(Mission& mission, SimDevices& sim, ManualClock& clock) {
 
 class ResumeTest : public ::testing::Test {
  protected:
+  static inline bool suite_ready_ = false;
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     path_ = dir_->file("whole.db");
@@ -67,6 +69,12 @@ class ResumeTest : public ::testing::Test {
         mission.open(sim_mission_info("resume", "mission_default", kSeed, config, **sim)).ok());
     drive(mission, **sim, clock);
     ASSERT_EQ(mission.model().state, MissionState::Done);
+    suite_ready_ = true;
+  }
+  // A failed ASSERT in SetUpTestSuite skips every test, and ctest counts a
+  // skip as a pass: fail each test instead.
+  void SetUp() override {
+    ASSERT_TRUE(suite_ready_) << "the suite's recorded mission did not run (see above)";
   }
   static void TearDownTestSuite() { delete dir_; }
 

@@ -95,9 +95,15 @@ TEST(FusedCapture, FillsTheSecondViewsHolesAndWidensItsArea) {
   EXPECT_NEAR(double(f.width) / g.cols, double(c2.width) / g2.cols, 1e-9);
   EXPECT_NEAR(double(f.height) / g.rows, double(c2.height) / g2.rows, 1e-9);
   EXPECT_NEAR(g.fx_px, g2.fx_px, 0.01 * g2.fx_px);
-  // Both views' cables are hazards of the map.
-  EXPECT_EQ(fused->analysis.cable_grounds.size(),
-            v.first->analysis.cable_grounds.size() + v.second->analysis.cable_grounds.size());
+  // Both views' cables are hazards of the map; a cable both views saw is
+  // one cable of the map, with both views' ground under it.
+  ASSERT_EQ(v.first->analysis.cable_grounds.size(), 2u);
+  ASSERT_EQ(v.second->analysis.cable_grounds.size(), 2u);
+  EXPECT_EQ(fused->analysis.cable_grounds.size(), 2u) << "the same two cables in both views";
+  std::size_t below = 0;
+  for (const CaptureOutcome* view : {v.first.get(), v.second.get()})
+    for (const CableGround& c : view->analysis.cable_grounds) below += c.below_m.size();
+  EXPECT_EQ(cable_hazards(fused->analysis.cable_grounds).size(), below);
   int valid = 0, valid2 = 0;
   for (const CellPlane& c : g.cells) valid += c.valid;
   for (const CellPlane& c : g2.cells) valid2 += c.valid;

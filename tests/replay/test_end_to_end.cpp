@@ -39,6 +39,7 @@ struct LiveEvent {
 // The mission runs once for the whole suite (it renders and matches stereo).
 class EndToEndTest : public ::testing::Test {
  protected:
+  static inline bool suite_ready_ = false;
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
     path_ = dir_->file("e2e.db");
@@ -77,6 +78,12 @@ class EndToEndTest : public ::testing::Test {
     }
     marks_->push_back({mission.model().t_s, mission.model().state});
     ASSERT_TRUE((*store)->flush().ok());
+    suite_ready_ = true;
+  }
+  // A failed ASSERT in SetUpTestSuite skips every test, and ctest counts a
+  // skip as a pass: fail each test instead.
+  void SetUp() override {
+    ASSERT_TRUE(suite_ready_) << "the suite's recorded mission did not run (see above)";
   }
   static void TearDownTestSuite() {
     delete marks_;

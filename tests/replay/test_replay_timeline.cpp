@@ -27,6 +27,7 @@ struct Snapshot {
 // One mission with a hidden cable (acknowledged), recorded once for the suite.
 class ReplayTimelineTest : public ::testing::Test {
  protected:
+  static inline bool suite_ready_ = false;
   static void SetUpTestSuite() {
     dir_ = new test::TempDir;
     path_ = dir_->file("replay.db");
@@ -58,6 +59,12 @@ class ReplayTimelineTest : public ::testing::Test {
     }
     ASSERT_EQ(mission.model().state, MissionState::Done);
     ASSERT_TRUE((*store)->flush().ok());
+    suite_ready_ = true;
+  }
+  // A failed ASSERT in SetUpTestSuite skips every test, and ctest counts a
+  // skip as a pass: fail each test instead.
+  void SetUp() override {
+    ASSERT_TRUE(suite_ready_) << "the suite's recorded mission did not run (see above)";
   }
   static void TearDownTestSuite() {
     delete snapshots_;
