@@ -144,6 +144,7 @@ class Merger {
       if (!c->outcome) out_.problems.push_back(e->text + ": its capture record cannot be read");
       if (c->capture_index == 1 || c->capture_index == 2)
         analysed_[c->capture_index - 1] = c->outcome;
+      if (c->capture_index == kExtraCaptureIndex) analysed_extra_ = c->outcome;
     }
     if (auto* p = std::get_if<ev::SiteProposed>(&e->what); p && p->has_fused_map)
       p->fused_map = fused_map();
@@ -155,7 +156,8 @@ class Merger {
   // the archive was read without blobs: then there is none to show).
   std::shared_ptr<const CaptureOutcome> fused_map() {
     if (!analysed_[0] || !analysed_[1]) return nullptr;
-    auto fused = fuse_captures(*analysed_[0], *analysed_[1], opened_.analysis);
+    auto fused = fuse_mission_captures(*analysed_[0], *analysed_[1], analysed_extra_.get(),
+                                       opened_.analysis);
     const AnalysisRecord* stored = nullptr;
     for (const AnalysisRecord& a : m_.analyses)
       if (a.capture_index == kFusedCaptureIndex) stored = &a;
@@ -198,7 +200,8 @@ class Merger {
   const ArchivedMission& m_;
   RecordedMission& out_;
   ev::MissionOpened opened_;
-  std::shared_ptr<const CaptureOutcome> analysed_[2];  // the latest of each index read
+  std::shared_ptr<const CaptureOutcome> analysed_[2];     // the latest of each index read
+  std::shared_ptr<const CaptureOutcome> analysed_extra_;  // the coverage plan's extra view
   LegacyEventReader legacy_;
   MissionState state_ = MissionState::Idle;
   std::map<int, std::size_t> latest_capture_;  // capture index -> its latest record

@@ -17,7 +17,9 @@ void AutoOperator::act() {
       break;
     case MissionState::Capture1:
     case MissionState::Capture2:
+    case MissionState::Capture3:
     case MissionState::Rotate:
+    case MissionState::Rotate3:
       if (m.alarms.unacknowledged().empty()) mission_.confirm();  // retry after a failure
       break;
     case MissionState::ChooseSite:

@@ -32,18 +32,24 @@ std::vector<std::uint8_t> ground_only(const CaptureOutcome& c, const AnalysisPar
                            params.cables.max_cable_width_m);
 }
 
-// Both views' cables in `second`'s frame: its own, then the first's moved.
-std::vector<CableGround> both_views_cables(const CaptureOutcome& first,
-                                           const CaptureOutcome& second) {
-  std::vector<CableGround> cables = second.analysis.cable_grounds;
-  const LevelTransform t = capture_to_capture(first, second);
-  for (CableGround g : first.analysis.cable_grounds) {
+// `from`'s cables moved into `to`'s frame, appended to `cables`.
+void append_moved_cables(const CaptureOutcome& from, const CaptureOutcome& to,
+                         std::vector<CableGround>& cables) {
+  const LevelTransform t = capture_to_capture(from, to);
+  for (CableGround g : from.analysis.cable_grounds) {
     for (GroundPoint& p : g.below_m) {
       const std::array<double, 3> q = t.apply(p.x_m, p.y_m, 0);
       p = {q[0], q[1]};
     }
     cables.push_back(std::move(g));
   }
+}
+
+// Both views' cables in `second`'s frame: its own, then the first's moved.
+std::vector<CableGround> both_views_cables(const CaptureOutcome& first,
+                                           const CaptureOutcome& second) {
+  std::vector<CableGround> cables = second.analysis.cable_grounds;
+  append_moved_cables(first, second, cables);
   return cables;
 }
 
@@ -73,6 +79,26 @@ std::shared_ptr<const CaptureOutcome> fuse_captures(const CaptureOutcome& first,
   out->capture.left_bgr = bgr_of(fused.cloud.image);
   out->capture.cloud = std::move(fused.cloud);
   return out;
+}
+
+std::shared_ptr<const CaptureOutcome> with_view_cables(const CaptureOutcome& fused,
+                                                       const CaptureOutcome& view) {
+  auto out = std::make_shared<CaptureOutcome>(fused);
+  append_moved_cables(view, fused, out->analysis.cable_grounds);
+  return out;
+}
+
+std::shared_ptr<const CaptureOutcome> fuse_mission_captures(const CaptureOutcome& first,
+                                                            const CaptureOutcome& second,
+                                                            const CaptureOutcome* extra,
+                                                            const AnalysisParams& params) {
+  auto fused = fuse_captures(first, second, params);
+  if (fused && extra) fused = with_view_cables(*fused, *extra);
+  return fused;
+}
+
+const char* fused_map_label(bool with_extra_view) {
+  return with_extra_view ? "views 1 and 2, with the extra view's cables" : "views 1 and 2";
 }
 
 }  // namespace nadir

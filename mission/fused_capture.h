@@ -27,4 +27,20 @@ std::shared_ptr<const CaptureOutcome> fuse_captures(const CaptureOutcome& first,
                                                     const CaptureOutcome& second,
                                                     const AnalysisParams& params);
 
+// `fused` with the cables of one more `view` (the coverage plan's extra
+// capture) moved into its frame and added to its cable_grounds, so the site
+// keeps clear of them. The terrain stays that of the two fused views.
+std::shared_ptr<const CaptureOutcome> with_view_cables(const CaptureOutcome& fused,
+                                                       const CaptureOutcome& view);
+
+// The map the site is chosen on: the first two captures fused, with the
+// extra view's cables when there is one (`extra` may be null).
+std::shared_ptr<const CaptureOutcome> fuse_mission_captures(const CaptureOutcome& first,
+                                                            const CaptureOutcome& second,
+                                                            const CaptureOutcome* extra,
+                                                            const AnalysisParams& params);
+
+// What the archive's fused analysis record says it is made of.
+const char* fused_map_label(bool with_extra_view);
+
 }  // namespace nadir

@@ -12,6 +12,7 @@
 #include "engine/image/image_io.h"
 #include "mission/alarm_keys.h"
 #include "mission/capture_codec.h"
+#include "mission/coverage_plan.h"
 #include "mission/cross_view_site.h"
 #include "mission/fused_capture.h"
 #include "mission/mission_reducer.h"
@@ -41,6 +42,12 @@ std::shared_ptr<const std::vector<std::uint8_t>> encode_frame(const cv::Mat& fra
   auto jpeg = encode_jpeg(small, quality);
   if (!jpeg) return nullptr;  // the sample is still recorded; only the picture is missing
   return std::make_shared<const std::vector<std::uint8_t>>(std::move(*jpeg));
+}
+
+// The capture a capture step takes.
+int capture_index_of(MissionState state) {
+  if (state == MissionState::Capture1) return 1;
+  return state == MissionState::Capture2 ? 2 : kExtraCaptureIndex;
 }
 
 }  // namespace
@@ -136,8 +143,14 @@ void Mission::enter(MissionState state) {
     case MissionState::Capture2:
       start_capture(2);
       break;
+    case MissionState::Capture3:
+      start_capture(kExtraCaptureIndex);
+      break;
     case MissionState::Rotate:
       command_rotation();
+      break;
+    case MissionState::Rotate3:
+      command_rotation_to(model_.coverage ? model_.coverage->extra_yaw_deg : vehicle_.pose.yaw_deg);
       break;
     case MissionState::ChooseSite:
       on_captures_complete();
@@ -176,16 +189,18 @@ bool Mission::confirm() {
       return start();
     case MissionState::Capture1:
     case MissionState::Capture2:
+    case MissionState::Capture3:
       if (!model_.capture_failed) return false;
       record(model_.operator_name + " retried the capture",
              ev::OperatorDecision{ev::Decision::RetryCapture, ""});
-      start_capture(model_.state == MissionState::Capture1 ? 1 : 2);
+      start_capture(capture_index_of(model_.state));
       return true;
     case MissionState::Rotate:
+    case MissionState::Rotate3:
       if (!yaw_timed_out_) return false;
       record(model_.operator_name + " re-commanded the rotation",
              ev::OperatorDecision{ev::Decision::RetryRotation, ""});
-      enter(MissionState::Rotate);
+      enter(model_.state);
       return true;
     case MissionState::ChooseSite:
       return accept_site();
@@ -311,6 +326,7 @@ void Mission::update() {
   if (capture_pending_) start_capture(std::exchange(capture_pending_, 0));
   switch (model_.state) {
     case MissionState::Rotate:
+    case MissionState::Rotate3:
       update_rotate();
       break;
     case MissionState::Lower:
@@ -356,7 +372,7 @@ void Mission::start_capture(int index) {
     CaptureWork::Result r;
     r.records = encode_capture(*outcome, params);
     if (first) r.fused_map = fuse_captures(*first, *outcome, params);
-    if (r.fused_map) r.fused_record = encode_analysis(*r.fused_map, params, "views 1 and 2");
+    if (r.fused_map) r.fused_record = encode_analysis(*r.fused_map, params, fused_map_label(false));
     r.outcome = std::move(outcome);
     return r;
   };
@@ -381,15 +397,44 @@ void Mission::collect_capture() {
   const std::uint64_t analysis_seq = store_.record_analysis(mission_id_, result->records.analysis);
   if (result->fused_map) store_.record_analysis(mission_id_, result->fused_record);
   const std::size_t cables = result->outcome->analysis.cables.cables.size();
-  record("Capture " + std::to_string(index) + " analysed: " + std::to_string(cables) +
-             " cable(s) seen",
+  record((index == kExtraCaptureIndex ? std::string("Extra capture")
+                                      : "Capture " + std::to_string(index)) +
+             " analysed: " + std::to_string(cables) + " cable(s) seen",
          ev::CaptureAnalysed{index, capture_seq, analysis_seq, result->outcome});
+  if (index == 2 && plan_extra_capture()) return;
   fire(Trigger::CaptureAnalysed,
        index == 1 ? "Rotating the UAV for the second view" : "Choose the deployment site");
 }
 
+// The measured yaws of both captures against the detector's blind cone: when
+// some cable orientation lies in both cones, say which and why, and turn
+// for one more view (the operator cannot see what no view could).
+bool Mission::plan_extra_capture() {
+  const std::vector<double> yaws_deg = {model_.capture(1)->capture.pose.yaw_deg,
+                                        model_.capture(2)->capture.pose.yaw_deg};
+  const double cone_deg = config_.cable_blind_half_width_deg;
+  const CoveragePlan plan = plan_coverage(yaws_deg, cone_deg);
+  if (!plan.extra_yaw_deg) return false;
+  ev::CoveragePlanned planned{yaws_deg, cone_deg, {}, *plan.extra_yaw_deg};
+  for (const OrientationInterval& i : plan.uncovered)
+    planned.uncovered_deg.emplace_back(i.from_deg, i.to_deg);
+  std::string text =
+      "Orientations " + describe_orientations(plan.uncovered) +
+      format(
+          " seen by no capture (yaws %.1f and %.1f deg, blind +-%.1f deg): an extra capture "
+          "at yaw %.1f deg",
+          yaws_deg[0], yaws_deg[1], cone_deg, *plan.extra_yaw_deg);
+  if (!plan.uncovered_after_extra.empty())
+    text += "; it still misses " + describe_orientations(plan.uncovered_after_extra);
+  record(text, planned);
+  return fire(Trigger::OrientationsUncovered, "Turning for the extra view");
+}
+
 void Mission::command_rotation() {
-  const double target = wrap_heading_deg(vehicle_.pose.yaw_deg + config_.rotation_deg);
+  command_rotation_to(wrap_heading_deg(vehicle_.pose.yaw_deg + config_.rotation_deg));
+}
+
+void Mission::command_rotation_to(double target) {
   record(format("Turning to yaw %.1f deg", target), ev::RotationCommanded{target});
   yaw_commanded_ = false;
   yaw_within_since_s_ = -1;
@@ -407,7 +452,9 @@ void Mission::update_rotate() {
   if (error <= config_.yaw_tolerance_deg) {
     if (yaw_within_since_s_ < 0) yaw_within_since_s_ = now_s();
     if (now_s() - yaw_within_since_s_ >= config_.yaw_settle_s) {
-      fire(Trigger::YawReached, "Yaw reached; capturing the second view");
+      fire(Trigger::YawReached, model_.state == MissionState::Rotate3
+                                    ? "Yaw reached; capturing the extra view"
+                                    : "Yaw reached; capturing the second view");
       return;
     }
   } else {
@@ -424,20 +471,32 @@ void Mission::update_rotate() {
 }
 
 void Mission::on_captures_complete() {
-  // Fused on the capture worker; a mission resumed from its archive fuses here.
+  // Fused on the capture worker; a mission resumed from its archive fuses
+  // here. The extra view adds its cables only: moving them is cheap.
+  const CaptureOutcome* extra = model_.capture(kExtraCaptureIndex);
   if (!fused_map_ || fused_map_->t_s != model_.capture(2)->t_s) {
-    fused_map_ = fuse_captures(*model_.capture(1), *model_.capture(2), model_.analysis_params);
+    fused_map_ = fuse_mission_captures(*model_.capture(1), *model_.capture(2), extra,
+                                       model_.analysis_params);
     if (fused_map_)
-      store_.record_analysis(mission_id_,
-                             encode_analysis(*fused_map_, model_.analysis_params, "views 1 and 2"));
+      store_.record_analysis(mission_id_, encode_analysis(*fused_map_, model_.analysis_params,
+                                                          fused_map_label(extra != nullptr)));
+  } else if (extra) {
+    fused_map_ = with_view_cables(*fused_map_, *extra);
+    store_.record_analysis(
+        mission_id_, encode_analysis(*fused_map_, model_.analysis_params, fused_map_label(true)));
   }
   const ev::SiteProposed proposal =
       propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching,
                    model_.analysis_params.site, fused_map_);
   const SiteRecommendation& r = proposal.recommendation;
-  record(r.found ? "Proposed site: cell (" + std::to_string(r.row) + ", " + std::to_string(r.col) +
-                       ")" + format(", %.2f m clear", r.clearance_m)
-                 : "No site proposed: " + r.reason,
+  const std::string extra_cables =
+      extra ? " (clear also of the extra view's " +
+                  std::to_string(extra->analysis.cable_grounds.size()) + " cable(s))"
+            : "";
+  record((r.found ? "Proposed site: cell (" + std::to_string(r.row) + ", " + std::to_string(r.col) +
+                        ")" + format(", %.2f m clear", r.clearance_m)
+                  : "No site proposed: " + r.reason) +
+             extra_cables,
          proposal);
   for (const HiddenCable& h : proposal.cable_views.hidden)
     raise_alarm(alarm_key::with(alarm_key::kHiddenCable, h.view, h.cable_index),
@@ -455,8 +514,7 @@ void Mission::choose_recommended_site() {
   if (r.found) {
     select_site(r.row, r.col, ev::ChosenBy::Recommendation);
   } else {
-    raise_alarm(alarm_key::kNoSite, AlarmSeverity::Caution,
-                "No safe site found: " + r.reason);
+    raise_alarm(alarm_key::kNoSite, AlarmSeverity::Caution, "No safe site found: " + r.reason);
   }
 }
 
@@ -565,7 +623,7 @@ Status Mission::resume(const RecordedMission& recorded) {
       ev::MissionResumed{model_.state});
   record_telemetry_if_due();
   state_entered_s_ = now_s();
-  if (model_.state == MissionState::Rotate) {
+  if (model_.state == MissionState::Rotate || model_.state == MissionState::Rotate3) {
     // Same target as before the interruption, not another 45 degrees.
     yaw_commanded_ = false;
     yaw_within_since_s_ = -1;

@@ -115,6 +115,10 @@ class Mission final : public MissionControl {
   void start_capture(int index);
   void collect_capture();
   void command_rotation();
+  void command_rotation_to(double target_yaw_deg);
+  // After the second capture: true when the coverage plan sent the mission
+  // to an extra view (Rotate3).
+  bool plan_extra_capture();
   void update_rotate();
   void start_lowering();
   void update_lower();

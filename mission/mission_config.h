@@ -13,6 +13,14 @@ struct MissionConfig {
   // Yaw change commanded between the captures. A cable parallel to the
   // stereo baseline is invisible to stereo; 45 deg turns it well away.
   double rotation_deg = 45;
+  // Half-width of the cable detector's blind cone around the stereo
+  // baseline, for the coverage plan (coverage_plan.h). The measured response
+  // curve (README, "Cable response curve") finds every elevated cable
+  // (0.6-1.2 m) from 2.5 deg on and none at 0 deg; the edge lies somewhere in
+  // between, unmeasured, so the plan takes the first angle found plus one
+  // step of that curve (2.5 deg) as margin: the two views' baselines must
+  // differ by at least 10 deg, else an extra capture is taken.
+  double cable_blind_half_width_deg = 5.0;
   double yaw_tolerance_deg = 2;    // "reached" when the yaw is this close...
   double yaw_settle_s = 0.5;       // ...for this long (sway must not fake it)
   double yaw_timeout_s = 20;       // then the operator is asked to retry or override

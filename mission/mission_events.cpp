@@ -151,6 +151,7 @@ NADIR_EVENT_KIND(CaptureStarted, "capture_started", Note);
 NADIR_EVENT_KIND(CaptureFailed, "capture_failed", Note);
 NADIR_EVENT_KIND(CaptureAnalysed, "capture_analysed", Note);
 NADIR_EVENT_KIND(RotationCommanded, "rotation_commanded", Note);
+NADIR_EVENT_KIND(CoveragePlanned, "coverage_planned", Note);
 NADIR_EVENT_KIND(SiteProposed, "site_proposed", Note);
 NADIR_EVENT_KIND(SiteChosen, "site_chosen", Decision);
 NADIR_EVENT_KIND(SiteRefused, "site_refused", Note);
@@ -221,6 +222,26 @@ ev::CaptureAnalysed from_data(const json& j, Tag<ev::CaptureAnalysed>) {
 json to_data(const ev::RotationCommanded& e) { return {{"target_yaw_deg", e.target_yaw_deg}}; }
 ev::RotationCommanded from_data(const json& j, Tag<ev::RotationCommanded>) {
   return {field<double>(j, "target_yaw_deg")};
+}
+
+json to_data(const ev::CoveragePlanned& e) {
+  json uncovered = json::array();
+  for (const auto& [from, to] : e.uncovered_deg) uncovered.push_back({from, to});
+  return {{"capture_yaws_deg", e.capture_yaws_deg},
+          {"blind_half_width_deg", e.blind_half_width_deg},
+          {"uncovered_deg", uncovered},
+          {"extra_yaw_deg", e.extra_yaw_deg}};
+}
+ev::CoveragePlanned from_data(const json& j, Tag<ev::CoveragePlanned>) {
+  ev::CoveragePlanned e;
+  e.capture_yaws_deg = field<std::vector<double>>(j, "capture_yaws_deg");
+  e.blind_half_width_deg = field<double>(j, "blind_half_width_deg");
+  for (const auto& pair : field<std::vector<std::vector<double>>>(j, "uncovered_deg")) {
+    if (pair.size() != 2) throw DecodeError{"\"uncovered_deg\": expected [from, to] pairs"};
+    e.uncovered_deg.emplace_back(pair[0], pair[1]);
+  }
+  e.extra_yaw_deg = field<double>(j, "extra_yaw_deg");
+  return e;
 }
 
 json recommendation_json(const SiteRecommendation& r) {

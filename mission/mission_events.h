@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -55,6 +56,15 @@ struct CaptureAnalysed {
 };
 struct RotationCommanded {
   double target_yaw_deg = 0;
+};
+// The measured yaws of the captures leave cable orientations that every
+// view is blind to (coverage_plan.h): the mission turns to extra_yaw_deg and
+// captures once more.
+struct CoveragePlanned {
+  std::vector<double> capture_yaws_deg;                  // as measured at each capture
+  double blind_half_width_deg = 0;                       // the detector's cone (MissionConfig)
+  std::vector<std::pair<double, double>> uncovered_deg;  // [from, to) world orientations
+  double extra_yaw_deg = 0;
 };
 // Both captures compared: the cables matched across the measured rotation
 // and the site the console proposes from both views.
@@ -198,12 +208,12 @@ struct Note {};  // anything else worth keeping; the event's text says it
 
 using EventPayload =
     std::variant<ev::MissionOpened, ev::StateChanged, ev::CaptureStarted, ev::CaptureFailed,
-                 ev::CaptureAnalysed, ev::RotationCommanded, ev::SiteProposed, ev::SiteChosen,
-                 ev::SiteRefused, ev::SiteAccepted, ev::SiteOverridden, ev::LowerProgress,
-                 ev::AlarmRaised, ev::AlarmAcknowledged, ev::AlarmCleared, ev::AlarmShelved,
-                 ev::AlarmUnshelved, ev::OperatorDecision, ev::OperatorChanged, ev::SettingsChanged,
-                 ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost, ev::TrackRegained,
-                 ev::RobotSearch, ev::LinkReport, ev::MissionResumed, ev::Note>;
+                 ev::CaptureAnalysed, ev::RotationCommanded, ev::CoveragePlanned, ev::SiteProposed,
+                 ev::SiteChosen, ev::SiteRefused, ev::SiteAccepted, ev::SiteOverridden,
+                 ev::LowerProgress, ev::AlarmRaised, ev::AlarmAcknowledged, ev::AlarmCleared,
+                 ev::AlarmShelved, ev::AlarmUnshelved, ev::OperatorDecision, ev::OperatorChanged,
+                 ev::SettingsChanged, ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost,
+                 ev::TrackRegained, ev::RobotSearch, ev::LinkReport, ev::MissionResumed, ev::Note>;
 
 struct MissionEvent {
   double t_s = 0;  // mission time

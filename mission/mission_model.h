@@ -17,8 +17,14 @@
 
 namespace nadir {
 
+// The capture_index of the extra view the coverage plan may add (Capture3).
+// Not 3: that index is the fused map's (fused_capture.h), stored so in
+// every archive since maps were fused; a new index keeps those archives
+// reading as they were.
+inline constexpr int kExtraCaptureIndex = 4;
+
 struct CaptureOutcome {
-  int capture_index = 1;  // 1 before the rotation, 2 after
+  int capture_index = 1;  // 1 before the rotation, 2 after, kExtraCaptureIndex the extra view
   double t_s = 0;
   StereoCapture capture;
   SiteAnalysis analysis;
@@ -47,6 +53,10 @@ struct MissionModel {
   double rotation_deg = 45;        // the commanded yaw change between the captures
 
   std::shared_ptr<const CaptureOutcome> captures[2];
+  // The extra view the coverage plan asked for (null: none was needed).
+  std::shared_ptr<const CaptureOutcome> extra_capture;
+  // Why it was needed (set only when it was).
+  std::optional<ev::CoveragePlanned> coverage;
   std::string busy;             // what is being worked on ("Capturing ..."), "" if nothing
   bool capture_failed = false;  // the current capture step's last attempt failed
   double rotation_target_yaw_deg = 0;
@@ -86,8 +96,9 @@ struct MissionModel {
 
   std::vector<MissionEvent> log;  // every event but samples and frames
 
-  // Capture 1 or 2; nullptr for any other index.
+  // Capture 1, 2 or kExtraCaptureIndex; nullptr for any other index.
   const CaptureOutcome* capture(int index) const {
+    if (index == kExtraCaptureIndex) return extra_capture.get();
     return index == 1 || index == 2 ? captures[index - 1].get() : nullptr;
   }
   // The analysis the site is chosen on and the robot tracked over: the

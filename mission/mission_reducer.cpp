@@ -35,8 +35,10 @@ struct Reducer {
     m.capture_failed = false;
     if (c.outcome && c.capture_index >= 1 && c.capture_index <= 2)
       m.captures[c.capture_index - 1] = c.outcome;
+    if (c.outcome && c.capture_index == kExtraCaptureIndex) m.extra_capture = c.outcome;
   }
   void operator()(const ev::RotationCommanded& r) { m.rotation_target_yaw_deg = r.target_yaw_deg; }
+  void operator()(const ev::CoveragePlanned& p) { m.coverage = p; }
   void operator()(const ev::SiteProposed& p) {
     m.measured_rotation_deg = p.measured_rotation_deg;
     m.cable_views = p.cable_views;
@@ -114,6 +116,9 @@ struct Reducer {
 }  // namespace
 
 std::string capture_busy_text(int capture_index) {
+  if (capture_index == kExtraCaptureIndex)
+    return "Capturing the extra stereo pair (for the orientations both views missed) and "
+           "analysing it";
   return "Capturing stereo pair " + std::to_string(capture_index) + " and analysing it";
 }
 

@@ -25,6 +25,10 @@ const char* mission_state_name(MissionState state) {
       return "Rotate";
     case MissionState::Capture2:
       return "Capture2";
+    case MissionState::Rotate3:
+      return "Rotate3";
+    case MissionState::Capture3:
+      return "Capture3";
     case MissionState::ChooseSite:
       return "ChooseSite";
     case MissionState::Lower:
@@ -45,6 +49,30 @@ std::optional<MissionState> mission_state_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-int mission_step_number(MissionState state) { return int(state); }
+int mission_step_number(MissionState state) {
+  switch (state) {
+    case MissionState::Idle:
+      return 0;
+    case MissionState::Capture1:
+      return 1;
+    case MissionState::Rotate:
+      return 2;
+    case MissionState::Capture2:
+    case MissionState::Rotate3:
+    case MissionState::Capture3:
+      return 3;
+    case MissionState::ChooseSite:
+      return 4;
+    case MissionState::Lower:
+      return 5;
+    case MissionState::Track:
+      return 6;
+    case MissionState::Done:
+      return 7;
+    case MissionState::Aborted:
+      return 8;
+  }
+  return 0;
+}
 
 }  // namespace nadir

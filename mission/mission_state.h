@@ -11,6 +11,10 @@ enum class MissionState {
   Capture1,
   Rotate,
   Capture2,
+  // Only when the plan of the first two views leaves some cable orientation
+  // unseen (coverage_plan.h): turn to a yaw that sees it, capture once more.
+  Rotate3,
+  Capture3,
   ChooseSite,
   Lower,
   Track,
@@ -23,11 +27,14 @@ enum class Trigger {
   Start,            // operator: begin the mission
   CaptureAnalysed,  // a capture was taken and analysed
   YawReached,       // the vehicle reports the commanded yaw (within tolerance)
-  SiteAccepted,     // operator accepted a site that passed every check
-  SiteOverridden,   // operator overrode a failed check, with a reason
-  TouchDown,        // the robot is on the ground
-  Finish,           // operator ends the tracking
-  Abort,            // operator aborts (from any state but Done/Aborted)
+  // the second capture is analysed, but the measured yaws leave cable
+  // orientations inside both views' blind cones (coverage_plan.h)
+  OrientationsUncovered,
+  SiteAccepted,    // operator accepted a site that passed every check
+  SiteOverridden,  // operator overrode a failed check, with a reason
+  TouchDown,       // the robot is on the ground
+  Finish,          // operator ends the tracking
+  Abort,           // operator aborts (from any state but Done/Aborted)
 };
 
 struct Transition {
@@ -43,6 +50,9 @@ inline constexpr Transition kTransitions[] = {
     {MissionState::Capture1, Trigger::CaptureAnalysed, MissionState::Rotate},
     {MissionState::Rotate, Trigger::YawReached, MissionState::Capture2},
     {MissionState::Capture2, Trigger::CaptureAnalysed, MissionState::ChooseSite},
+    {MissionState::Capture2, Trigger::OrientationsUncovered, MissionState::Rotate3},
+    {MissionState::Rotate3, Trigger::YawReached, MissionState::Capture3},
+    {MissionState::Capture3, Trigger::CaptureAnalysed, MissionState::ChooseSite},
     {MissionState::ChooseSite, Trigger::SiteAccepted, MissionState::Lower},
     {MissionState::ChooseSite, Trigger::SiteOverridden, MissionState::Lower},
     {MissionState::Lower, Trigger::TouchDown, MissionState::Track},
@@ -55,7 +65,9 @@ std::optional<MissionState> next_state(MissionState from, Trigger trigger);
 bool is_terminal(MissionState state);
 const char* mission_state_name(MissionState state);
 std::optional<MissionState> mission_state_from_name(std::string_view name);
-// 1-based step number of the operator's checklist (Idle = 0).
+// 1-based step number of the operator's checklist (Idle = 0). The extra
+// view (Rotate3, Capture3) is part of step 3, Recapture: the checklist keeps
+// its seven steps whether or not the plan needs it.
 int mission_step_number(MissionState state);
 
 }  // namespace nadir

@@ -48,7 +48,9 @@ std::string archive_sentence(const MissionModel& m, const std::string& holds) {
 
 StepGuidance capture_guidance(const MissionModel& m, int index) {
   StepGuidance g;
-  g.title = index == 1 ? "1. Capture" : "3. Recapture";
+  g.title = index == 1                    ? "1. Capture"
+            : index == kExtraCaptureIndex ? "3. Recapture: extra view"
+                                          : "3. Recapture";
   if (!m.busy.empty()) {
     g.instruction = m.busy + ". Hold the hover.";
   } else {
@@ -58,6 +60,23 @@ StepGuidance capture_guidance(const MissionModel& m, int index) {
   }
   g.next = index == 1 ? "Rotate the UAV 45 deg to reveal cables parallel to the baseline"
                       : "Choose the deployment site";
+  return g;
+}
+
+// The extra view's turn: why it is flown, from the coverage plan's event.
+StepGuidance extra_rotate_guidance(const MissionModel& m) {
+  StepGuidance g;
+  g.title = "3. Recapture: turning for an extra view";
+  g.instruction = format(
+      "Both views were blind to some cable orientations: turning to yaw %.1f "
+      "deg (now %.1f deg) for a third view.",
+      m.rotation_target_yaw_deg, m.vehicle.pose.yaw_deg);
+  if (alarm_open(m, alarm_key::kYawTimeout)) {
+    g.blocking.push_back("the vehicle did not reach the commanded yaw");
+    g.primary_label = "Re-command rotation";
+    g.primary_enabled = true;
+  }
+  g.next = "Capture the extra view";
   return g;
 }
 
@@ -108,6 +127,12 @@ StepGuidance live_guidance(const MissionModel& m) {
     case MissionState::Capture2:
       g = capture_guidance(m, 2);
       break;
+    case MissionState::Rotate3:
+      g = extra_rotate_guidance(m);
+      break;
+    case MissionState::Capture3:
+      g = capture_guidance(m, kExtraCaptureIndex);
+      break;
     case MissionState::ChooseSite:
       g = site_guidance(m);
       break;
@@ -151,8 +176,14 @@ std::string replay_instruction(const MissionModel& m) {
       return "The mission had not started yet.";
     case MissionState::Capture1:
     case MissionState::Capture2:
+    case MissionState::Capture3:
       return m.busy.empty() ? "The capture had failed; the operator was asked to retry."
                             : m.busy + ".";
+    case MissionState::Rotate3:
+      return format(
+          "Turning for an extra view (both views were blind to some cable "
+          "orientations): yaw %.1f deg, commanded %.1f deg.",
+          m.vehicle.pose.yaw_deg, m.rotation_target_yaw_deg);
     case MissionState::Rotate:
       return format("Rotating: yaw %.1f deg, commanded %.1f deg.", m.vehicle.pose.yaw_deg,
                     m.rotation_target_yaw_deg);

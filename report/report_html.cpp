@@ -55,8 +55,10 @@ const char* state_color(MissionState s) {
     case MissionState::Capture1:
       return "#64b5f6";
     case MissionState::Rotate:
+    case MissionState::Rotate3:
       return "#ba68c8";
     case MissionState::Capture2:
+    case MissionState::Capture3:
       return "#1e88e5";
     case MissionState::ChooseSite:
       return "#ffb300";

@@ -41,8 +41,10 @@ ImU32 state_band_color(MissionState state) {
       return IM_COL32(70, 70, 70, 255);
     case MissionState::Capture1:
     case MissionState::Capture2:
+    case MissionState::Capture3:
       return IM_COL32(60, 110, 180, 255);
     case MissionState::Rotate:
+    case MissionState::Rotate3:
       return IM_COL32(120, 90, 170, 255);
     case MissionState::ChooseSite:
       return IM_COL32(200, 150, 40, 255);

@@ -38,9 +38,10 @@ struct MissionOptions {
   std::string json_out;
   std::string operator_name = "operator";
   double max_time_s = 900;
-  std::int64_t resume_id = 0;  // continue this mission after a crash
-  std::int64_t close_id = 0;   // end this mission as "interrupted"
-  std::string vehicle;         // a MAVLink vehicle (udp://...) instead of the in-process one
+  double rotation_deg = MissionConfig{}.rotation_deg;  // the turn between the two views
+  std::int64_t resume_id = 0;                          // continue this mission after a crash
+  std::int64_t close_id = 0;                           // end this mission as "interrupted"
+  std::string vehicle;  // a MAVLink vehicle (udp://...) instead of the in-process one
   double link_wait_s = 30;
   std::string key_file;  // the archive's HMAC key
   // With a vehicle behind a link, the mission clock follows the vehicle's:
@@ -162,6 +163,7 @@ int run_mission(const MissionOptions& o) {
   ManualClock clock;
   MissionConfig config;
   config.operator_name = o.operator_name;
+  config.rotation_deg = o.rotation_deg;
   if (o.automatic) config.control_period_s = 0.5;  // fewer rendered frames, same decisions
   Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
   const MissionInfo info = sim_mission_info("sim", o.scene, o.seed, config, **sim);
@@ -256,6 +258,7 @@ int run_linked_mission(const MissionOptions& o) {
   ManualClock clock;
   MissionConfig config;
   config.operator_name = o.operator_name;
+  config.rotation_deg = o.rotation_deg;
   if (o.automatic) config.control_period_s = 0.5;
   Mission mission(linked->devices->devices(), **store, clock, config, /*synchronous_work=*/true);
   const MissionInfo info =
@@ -365,6 +368,11 @@ const RegisterCommand kMission{
       o->operator_option =
           sub.add_option("--operator", o->operator_name, "operator name")->capture_default_str();
       sub.add_option("--json", o->json_out, "write the summary as JSON to a file, or - for stdout");
+      sub.add_option("--rotation-deg", o->rotation_deg,
+                     "yaw change between the two views; under twice the cable detector's blind "
+                     "cone (10 deg) the mission adds an extra view")
+          ->capture_default_str()
+          ->check(positive_up_to(180));
       sub.add_option("--max-time-s", o->max_time_s, "abort after this much mission time")
           ->capture_default_str()
           ->check(positive_up_to(86400));

@@ -40,6 +40,21 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
     range_sum += s.range_m;
     max_offset = std::max(max_offset, std::hypot(s.north_m, s.east_m));
   }
+  // Every view taken, the coverage plan's extra one included.
+  nlohmann::json captures = nlohmann::json::array();
+  for (int i : {1, 2, kExtraCaptureIndex})
+    if (const CaptureOutcome* c = m.capture(i))
+      captures.push_back({{"capture_index", i},
+                          {"extra_view", i == kExtraCaptureIndex},
+                          {"yaw_deg", c->capture.pose.yaw_deg},
+                          {"cables", c->analysis.cables.cables.size()}});
+  nlohmann::json coverage = nullptr;  // no orientation left unseen by the first two views
+  if (m.coverage) {
+    coverage = {{"capture_yaws_deg", m.coverage->capture_yaws_deg},
+                {"blind_half_width_deg", m.coverage->blind_half_width_deg},
+                {"uncovered_deg", m.coverage->uncovered_deg},
+                {"extra_yaw_deg", m.coverage->extra_yaw_deg}};
+  }
   nlohmann::json site = nullptr;
   if (m.site.row >= 0) {
     site = {{"row", m.site.row},
@@ -57,6 +72,8 @@ nlohmann::json summary_json(const Mission& mission, const std::string& archive) 
           {"duration_s", m.t_s},
           {"site", site},
           {"cables_per_view", cables},
+          {"captures", captures},
+          {"coverage_gap", coverage},
           {"measured_rotation_deg", m.measured_rotation_deg},
           {"hidden_cable_warnings", hidden},
           {"alarms", warnings},
@@ -82,6 +99,9 @@ void print_summary(const nlohmann::json& s) {
                "%d hidden-cable warning(s)\n",
                s["cables_per_view"][0].get<int>(), s["cables_per_view"][1].get<int>(),
                s["measured_rotation_deg"].get<double>(), s["hidden_cable_warnings"].get<int>());
+  if (!s["coverage_gap"].is_null())
+    std::fprintf(stderr, "  extra view at yaw %.1f deg (the first two left orientations unseen)\n",
+                 s["coverage_gap"]["extra_yaw_deg"].get<double>());
   const auto& t = s["track"];
   std::fprintf(stderr,
                "  track: %zu samples, %.0f %% detected, mean range %.2f m, max offset %.2f m\n",

@@ -5,7 +5,9 @@
 // `nadir-cli mission --resume` does. Each must complete; after a resume in
 // Track, at least 80 % of the new samples must see the robot (they did 0 %
 // before the simulator was put back where the archive left it), and a resume
-// at Choose site must keep the archived analyses' site.
+// at Choose site must keep the archived analyses' site. A second mission
+// turns only 5 deg, so the coverage plan adds an extra view: it replays, and
+// resumes from its own steps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include "db/mission_loader.h"
 #include "db/sqlite_connection.h"
 #include "db/sqlite_mission_store.h"
+#include "engine/common/angles.h"
 #include "mission/auto_operator.h"
 #include "mission/recorded_mission.h"
 #include "mission/resume_point.h"
@@ -33,10 +36,11 @@ using test::TempDir;
 constexpr std::uint64_t kSeed = 3;
 constexpr double kTickS = 0.1;
 
-MissionConfig auto_config() {
+MissionConfig auto_config(double rotation_deg) {
   MissionConfig config;
   config.operator_name = "resume";
   config.control_period_s = 0.5;
+  config.rotation_deg = rotation_deg;
   return config;
 }
 
@@ -51,7 +55,10 @@ void drive(Mission& mission, SimDevices& sim, ManualClock& clock) {
   }
 }
 
-class ResumeTest : public ::testing::Test {
+// RotationDeg: the turn between the two views (5 deg is under twice the
+// blind cone: the coverage plan adds an extra view).
+template <int RotationDeg>
+class ResumeFixture : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir;
@@ -61,14 +68,18 @@ class ResumeTest : public ::testing::Test {
     auto store = SqliteMissionStore::open(path_);
     ASSERT_TRUE(store.ok()) << store.error().message;
     ManualClock clock;
-    const MissionConfig config = auto_config();
+    const MissionConfig config = auto_config(RotationDeg);
     Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
     ASSERT_TRUE(
         mission.open(sim_mission_info("resume", "mission_default", kSeed, config, **sim)).ok());
     drive(mission, **sim, clock);
     ASSERT_EQ(mission.model().state, MissionState::Done);
+    live_ = new MissionModel(mission.model());
   }
-  static void TearDownTestSuite() { delete dir_; }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete live_;
+  }
 
   // The archive as a kill right after record `seq` leaves it.
   std::string cut_after(std::int64_t seq, const std::string& name) {
@@ -120,7 +131,7 @@ class ResumeTest : public ::testing::Test {
     (*sim)->restore(resume_point(*recorded));
     auto store = SqliteMissionStore::open(path);
     EXPECT_TRUE(store.ok()) << store.error().message;
-    MissionConfig config = auto_config();
+    MissionConfig config = auto_config(RotationDeg);
     config.analysis = restored.analysis_params;
     config.rotation_deg = restored.rotation_deg;
     ManualClock clock;
@@ -142,9 +153,17 @@ class ResumeTest : public ::testing::Test {
 
   static TempDir* dir_;
   static std::string path_;
+  static MissionModel* live_;  // the whole mission as it ended
 };
-TempDir* ResumeTest::dir_ = nullptr;
-std::string ResumeTest::path_;
+template <int R>
+TempDir* ResumeFixture<R>::dir_ = nullptr;
+template <int R>
+std::string ResumeFixture<R>::path_;
+template <int R>
+MissionModel* ResumeFixture<R>::live_ = nullptr;
+
+using ResumeTest = ResumeFixture<45>;
+using ResumeExtraViewTest = ResumeFixture<5>;
 
 TEST_F(ResumeTest, InTrackTheRobotIsSeenAgain) {
   RawDb raw(path_);
@@ -197,6 +216,61 @@ TEST_F(ResumeTest, InRotateAndCapture2TheMissionCompletes) {
     EXPECT_EQ(r.final_state, MissionState::Done);
     EXPECT_GE(double(r.new_detected) / double(std::max<std::size_t>(1, r.new_samples)), 0.8);
   }
+}
+
+TEST_F(ResumeTest, TheDefaultTurnTakesNoExtraView) {
+  EXPECT_FALSE(live_->coverage);
+  EXPECT_FALSE(live_->capture(kExtraCaptureIndex));
+}
+
+TEST_F(ResumeExtraViewTest, TheShortTurnAddsAnExtraViewWithItsReason) {
+  ASSERT_TRUE(live_->coverage);
+  ASSERT_TRUE(live_->capture(kExtraCaptureIndex));
+  EXPECT_GT(entered(MissionState::Rotate3), entered(MissionState::Capture2));
+  EXPECT_GT(entered(MissionState::Capture3), entered(MissionState::Rotate3));
+  EXPECT_GT(entered(MissionState::ChooseSite), entered(MissionState::Capture3));
+  EXPECT_GT(seq_of("kind = 'coverage_planned' AND text LIKE '%seen by no capture%'"), 0);
+  // The extra view looks square to the gap the first two left.
+  const double gap_deg = (live_->coverage->uncovered_deg.front().first +
+                          live_->coverage->uncovered_deg.front().second) /
+                         2;
+  const double extra_yaw_deg = live_->capture(kExtraCaptureIndex)->capture.pose.yaw_deg;
+  EXPECT_NEAR(std::abs(wrap_heading_deg(2 * (extra_yaw_deg - gap_deg))) / 2, 90, 3);
+}
+
+TEST_F(ResumeExtraViewTest, TheArchiveReplaysTheExtraViewAndItsCables) {
+  auto reader = ArchiveReader::open(path_);
+  ASSERT_TRUE(reader.ok());
+  auto recorded = load_recorded_mission(*reader, 1);
+  ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+  EXPECT_TRUE(recorded->problems.empty()) << recorded->problems.front();
+  const MissionModel replayed = final_model(*recorded);
+  EXPECT_EQ(replayed.state, MissionState::Done);
+  ASSERT_TRUE(replayed.coverage);
+  EXPECT_EQ(replayed.coverage->extra_yaw_deg, live_->coverage->extra_yaw_deg);
+  ASSERT_TRUE(replayed.capture(kExtraCaptureIndex));
+  ASSERT_TRUE(replayed.fused_map && live_->fused_map);
+  EXPECT_EQ(replayed.fused_map->analysis.cable_grounds.size(),
+            live_->fused_map->analysis.cable_grounds.size())
+      << "the extra view's cables are the site's hazards in the replay too";
+  EXPECT_EQ(replayed.site.row, live_->site.row);
+  EXPECT_EQ(replayed.site.col, live_->site.col);
+}
+
+TEST_F(ResumeExtraViewTest, InTheExtraViewsStepsTheMissionCompletes) {
+  for (MissionState s : {MissionState::Rotate3, MissionState::Capture3}) {
+    SCOPED_TRACE(mission_state_name(s));
+    const Resumed r = resume(cut_after(entered(s), std::string(mission_state_name(s)) + ".db"));
+    EXPECT_EQ(r.state_at_resume, s);
+    EXPECT_EQ(r.final_state, MissionState::Done);
+  }
+  // Cut between the extra view's analysis and the proposal: the site is
+  // proposed again, from all three views.
+  const Resumed r = resume(cut_after(entered(MissionState::ChooseSite), "ChooseSite.db"));
+  EXPECT_EQ(r.state_at_resume, MissionState::ChooseSite);
+  EXPECT_EQ(r.final_state, MissionState::Done);
+  EXPECT_EQ(r.site_row, live_->site.row);
+  EXPECT_EQ(r.site_col, live_->site.col);
 }
 
 }  // namespace

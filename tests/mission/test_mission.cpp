@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission/alarm_keys.h"
+#include "mission/cross_view_site.h"
 #include "mission/fused_capture.h"
 #include "mission/memory_store.h"
 #include "mission/mission.h"
@@ -20,8 +21,7 @@ class MissionTest : public ::testing::Test {
  protected:
   void SetUp() override { make_mission(); }
 
-  void make_mission() {
-    MissionConfig config;
+  void make_mission(MissionConfig config = {}) {
     config.operator_name = "ann";
     mission = std::make_unique<Mission>(MissionDevices{&vehicle, &stereo, &tracker}, store, clock,
                                         config, /*synchronous_work=*/true);
@@ -316,6 +316,100 @@ TEST_F(MissionTest, ResumeContinuesFromTheLastState) {
   EXPECT_TRUE(run_until([&] { return std::abs(vehicle.state().commanded_yaw_deg - 45) < 2; }, 3))
       << "the rotation is re-commanded at the next update";
   EXPECT_TRUE(run_until_state(MissionState::ChooseSite));
+}
+
+// The fake stereo misses a cable within 15 deg of the baseline; a 20 deg
+// turn leaves orientations 5-15 deg (world frame) unseen by both views.
+MissionConfig short_turn_config() {
+  MissionConfig config;
+  config.rotation_deg = 20;
+  config.cable_blind_half_width_deg = 15;  // the fake detector's cone
+  return config;
+}
+
+TEST_F(MissionTest, AShortTurnAddsAnExtraViewWhoseCableTheSiteKeepsClearOf) {
+  make_mission(short_turn_config());
+  stereo.cable_bearing_deg = 100;  // 10 deg in view 1, 170 deg in view 2: blind in both
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+  EXPECT_EQ(transitions(), (std::vector<std::string>{"Capture1", "Rotate", "Capture2", "Rotate3",
+                                                     "Capture3", "ChooseSite"}));
+  const MissionModel& m = mission->model();
+  ASSERT_TRUE(m.coverage);
+  ASSERT_EQ(m.coverage->uncovered_deg.size(), 1u);
+  EXPECT_NEAR(m.coverage->uncovered_deg[0].first, 5, 2.5);
+  EXPECT_NEAR(m.coverage->uncovered_deg[0].second, 15, 2.5);
+  EXPECT_NEAR(m.coverage->extra_yaw_deg, 100, 2.5);
+  EXPECT_EQ(m.capture(1)->analysis.cables.cables.size(), 0u);
+  EXPECT_EQ(m.capture(2)->analysis.cables.cables.size(), 0u);
+  ASSERT_TRUE(m.capture(kExtraCaptureIndex));
+  EXPECT_NEAR(m.capture(kExtraCaptureIndex)->capture.pose.yaw_deg, 100, 2.5);
+  EXPECT_EQ(m.capture(kExtraCaptureIndex)->analysis.cables.cables.size(), 1u);
+  ASSERT_TRUE(m.fused_map);
+  EXPECT_EQ(m.fused_map->analysis.cable_grounds.size(), 1u) << "the extra view's cable";
+  EXPECT_FALSE(site_cable_hazards(m).empty());
+  bool reason_logged = false;
+  for (const MissionEvent& e : m.log)
+    if (std::holds_alternative<ev::CoveragePlanned>(e.what))
+      reason_logged = e.text.find("seen by no capture") != std::string::npos &&
+                      e.text.find("blind +-15.0 deg") != std::string::npos;
+  EXPECT_TRUE(reason_logged);
+  const auto& stored = store.mission(mission->mission_id());
+  ASSERT_EQ(stored.captures.size(), 3u);
+  EXPECT_EQ(stored.captures[2].capture_index, kExtraCaptureIndex);
+  EXPECT_EQ(stored.analyses.back().capture_index, kFusedCaptureIndex);
+  EXPECT_NE(stored.analyses.back().result_json.find("extra view"), std::string::npos);
+  // The rest of the mission as usual.
+  ASSERT_TRUE(mission->confirm());
+  ASSERT_TRUE(run_until_state(MissionState::Track));
+  ASSERT_TRUE(run_until([&] { return mission->model().track.size() >= 5; }));
+  ASSERT_TRUE(mission->confirm());
+  EXPECT_EQ(state(), MissionState::Done);
+}
+
+TEST_F(MissionTest, TheDefaultTurnNeedsNoExtraView) {
+  stereo.cable_bearing_deg = 100;
+  reach_choose_site();
+  EXPECT_FALSE(mission->model().coverage);
+  EXPECT_FALSE(mission->model().capture(kExtraCaptureIndex));
+  EXPECT_EQ(store.mission(mission->mission_id()).captures.size(), 2u);
+}
+
+TEST_F(MissionTest, ATurnThatStopsShortAddsAnExtraView) {
+  // 45 deg commanded, but the vehicle's yaw stops 4 deg into the turn (a
+  // tolerance that lets it count as reached): the measured yaws decide.
+  MissionConfig config = short_turn_config();
+  config.rotation_deg = 45;
+  config.yaw_tolerance_deg = 42;
+  make_mission(config);
+  stereo.has_cable = false;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::Rotate));
+  ASSERT_TRUE(run_until([&] { return vehicle.state().pose.yaw_deg >= 4; }));
+  vehicle.yaw_stuck = true;
+  ASSERT_TRUE(run_until_state(MissionState::Rotate3));
+  vehicle.yaw_stuck = false;
+  ASSERT_TRUE(mission->model().coverage);
+  EXPECT_NEAR(mission->model().coverage->capture_yaws_deg[1], 4, 1);
+  ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+}
+
+TEST_F(MissionTest, ResumeInTheExtraViewsTurnKeepsItsTarget) {
+  make_mission(short_turn_config());
+  stereo.has_cable = false;
+  ASSERT_TRUE(mission->start());
+  ASSERT_TRUE(run_until_state(MissionState::Rotate3));
+  const double target_deg = mission->model().rotation_target_yaw_deg;
+  RecordedMission saved;
+  saved.id = mission->mission_id();
+  saved.outcome = "in progress";
+  saved.events = mission->model().log;
+  mission = std::make_unique<Mission>(MissionDevices{&vehicle, &stereo, &tracker}, store, clock,
+                                      short_turn_config(), true);
+  ASSERT_TRUE(mission->resume(saved).ok());
+  EXPECT_EQ(state(), MissionState::Rotate3);
+  ASSERT_TRUE(run_until_state(MissionState::ChooseSite));
+  EXPECT_NEAR(mission->model().capture(kExtraCaptureIndex)->capture.pose.yaw_deg, target_deg, 2.5);
 }
 
 TEST(MissionTable, EveryStateButTheEndsCanAbort) {
