@@ -33,7 +33,10 @@ namespace {
 using test::RawDb;
 using test::TempDir;
 
-constexpr std::uint64_t kSeed = 3;
+// Seed 3 has had no safe site since the lowering line must clear the cables
+// in 3D (f7bf1d9): its mission aborted in SetUpTestSuite and every test here
+// was skipped. Seed 2 completes, with the 45 deg turn and with the 5 deg one.
+constexpr std::uint64_t kSeed = 2;
 constexpr double kTickS = 0.1;
 
 MissionConfig auto_config(double rotation_deg) {
