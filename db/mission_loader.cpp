@@ -146,21 +146,32 @@ class Merger {
         analysed_[c->capture_index - 1] = c->outcome;
       if (c->capture_index == kExtraCaptureIndex) analysed_extra_ = c->outcome;
     }
-    if (auto* p = std::get_if<ev::SiteProposed>(&e->what); p && p->has_fused_map)
-      p->fused_map = fused_map();
+    if (std::holds_alternative<ev::ResurveyRequested>(e->what)) {
+      analysed_extra_.reset();
+      if (last_proposed_map_) earlier_survey_ = last_proposed_map_;  // as the reducer keeps it
+    }
+    if (auto* p = std::get_if<ev::SiteProposed>(&e->what); p && p->has_fused_map) {
+      p->fused_map = fused_map(row.seq);
+      last_proposed_map_ = p->fused_map;
+    }
     push(std::move(*e));
   }
 
-  // The map the site was proposed on, fused again from the captures as the
-  // live mission fused them (the loaded captures have their clouds unless
-  // the archive was read without blobs: then there is none to show).
-  std::shared_ptr<const CaptureOutcome> fused_map() {
+  // The map the site was proposed on (by the event at proposal_seq), fused
+  // again from the captures as the live mission fused them (the loaded
+  // captures have their clouds unless the archive was read without blobs:
+  // then there is none to show), and checked against the map that survey
+  // stored: the latest before the proposal (a re-survey stores another).
+  std::shared_ptr<const CaptureOutcome> fused_map(std::uint64_t proposal_seq) {
     if (!analysed_[0] || !analysed_[1]) return nullptr;
-    auto fused = fuse_mission_captures(*analysed_[0], *analysed_[1], analysed_extra_.get(),
-                                       opened_.analysis);
+    auto fused =
+        fuse_mission_captures(*analysed_[0], *analysed_[1],
+                              {analysed_extra_.get(), earlier_survey_.get()}, opened_.analysis);
     const AnalysisRecord* stored = nullptr;
-    for (const AnalysisRecord& a : m_.analyses)
-      if (a.capture_index == kFusedCaptureIndex) stored = &a;
+    for (std::size_t a = 0; a < m_.analyses.size(); ++a)
+      if (m_.analyses[a].capture_index == kFusedCaptureIndex &&
+          seq(m_.analysis_seqs, a) < proposal_seq)
+        stored = &m_.analyses[a];
     if (fused && stored) check_against_stored(*fused, *stored, out_.problems);
     return fused;
   }
@@ -202,6 +213,8 @@ class Merger {
   ev::MissionOpened opened_;
   std::shared_ptr<const CaptureOutcome> analysed_[2];     // the latest of each index read
   std::shared_ptr<const CaptureOutcome> analysed_extra_;  // the coverage plan's extra view
+  // The map of the latest proposal, and of the survey before a re-survey.
+  std::shared_ptr<const CaptureOutcome> last_proposed_map_, earlier_survey_;
   LegacyEventReader legacy_;
   MissionState state_ = MissionState::Idle;
   std::map<int, std::size_t> latest_capture_;  // capture index -> its latest record

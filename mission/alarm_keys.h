@@ -11,6 +11,7 @@ inline constexpr const char* kCaptureFailed = "capture-failed";
 inline constexpr const char* kYawTimeout = "yaw-timeout";
 inline constexpr const char* kNoSite = "no-site";
 inline constexpr const char* kLowerTimeout = "lower-timeout";
+inline constexpr const char* kRepositionTimeout = "reposition-timeout";
 inline constexpr const char* kCameraLost = "camera-lost";
 inline constexpr const char* kArchiveFailing = "archive-failing";
 inline constexpr const char* kTrackLost = "track-lost";      // ROBOT LOST

@@ -20,10 +20,14 @@ void AutoOperator::act() {
     case MissionState::Capture3:
     case MissionState::Rotate:
     case MissionState::Rotate3:
+    case MissionState::Reposition:
       if (m.alarms.unacknowledged().empty()) mission_.confirm();  // retry after a failure
       break;
     case MissionState::ChooseSite:
-      if (m.site.row < 0) {
+      if (m.site.row < 0 && m.resurveys < script_.max_resurveys &&
+          m.recommended_site.promising_row >= 0) {
+        mission_.resurvey("scripted: no safe site; a closer look at the place that came nearest");
+      } else if (m.site.row < 0) {
         mission_.abort("no traversable site to deploy on");
       } else if (m.alarms.unacknowledged().empty()) {
         mission_.accept_site();

@@ -20,6 +20,9 @@ struct DriveSegment {
 struct AutoOperatorScript {
   double read_alarm_s = 2.0;  // an alarm is acknowledged this long after it was raised
   double track_duration_s = 12;
+  // When no site passes: re-survey over the place that came nearest, up to
+  // this many times, before giving up (0: give up at once, outcome no_safe_site).
+  int max_resurveys = 0;
   std::vector<DriveSegment> path = {{0.15, 0, 3}, {0.0, 30, 3}, {0.15, 0, 3}, {0, 0, 3}};
 };
 

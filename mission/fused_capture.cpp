@@ -41,12 +41,18 @@ void append_moved_cables(const CaptureOutcome& from, const CaptureOutcome& to,
                          std::vector<CableGround>& cables) {
   const std::size_t own = cables.size();
   const LevelTransform t = capture_to_capture(from, to);
+  const GroundBox reach = cable_line_reach(to.analysis.grid);
   for (CableGround g : from.analysis.cable_grounds) {
     for (GroundPoint& p : g.below_m) {
       const std::array<double, 3> q = t.apply(p.x_m, p.y_m, 0);
       p.x_m = q[0], p.y_m = q[1];
     }
     g.line = transformed(g.line, t);
+    // Carried across `to`'s ground too, which may reach beyond `from`'s.
+    if (g.line.fitted) {
+      std::vector<GroundPoint> across = sample_cable_line(g.line, reach, kCableLineSpacingM);
+      g.below_m.insert(g.below_m.end(), across.begin(), across.end());
+    }
     const auto same =
         std::find_if(cables.begin(), cables.begin() + std::ptrdiff_t(own),
                      [&](const CableGround& c) { return same_cable(c.line, g.line); });
@@ -99,24 +105,28 @@ std::shared_ptr<const CaptureOutcome> fuse_captures(const CaptureOutcome& first,
   return out;
 }
 
-std::shared_ptr<const CaptureOutcome> with_view_cables(const CaptureOutcome& fused,
-                                                       const CaptureOutcome& view) {
+std::shared_ptr<const CaptureOutcome> with_other_cables(const CaptureOutcome& fused,
+                                                        const OtherCables& other) {
   auto out = std::make_shared<CaptureOutcome>(fused);
-  append_moved_cables(view, fused, out->analysis.cable_grounds);
+  for (const CaptureOutcome* view : {other.extra_view, other.earlier_survey})
+    if (view) append_moved_cables(*view, fused, out->analysis.cable_grounds);
   return out;
 }
 
 std::shared_ptr<const CaptureOutcome> fuse_mission_captures(const CaptureOutcome& first,
                                                             const CaptureOutcome& second,
-                                                            const CaptureOutcome* extra,
+                                                            const OtherCables& other,
                                                             const AnalysisParams& params) {
   auto fused = fuse_captures(first, second, params);
-  if (fused && extra) fused = with_view_cables(*fused, *extra);
+  if (fused && !other.empty()) fused = with_other_cables(*fused, other);
   return fused;
 }
 
-const char* fused_map_label(bool with_extra_view) {
-  return with_extra_view ? "views 1 and 2, with the extra view's cables" : "views 1 and 2";
+std::string fused_map_label(const OtherCables& other) {
+  std::string label = "views 1 and 2";
+  if (other.extra_view) label += ", with the extra view's cables";
+  if (other.earlier_survey) label += ", with the earlier survey's cables";
+  return label;
 }
 
 }  // namespace nadir

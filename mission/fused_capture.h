@@ -27,20 +27,30 @@ std::shared_ptr<const CaptureOutcome> fuse_captures(const CaptureOutcome& first,
                                                     const CaptureOutcome& second,
                                                     const AnalysisParams& params);
 
-// `fused` with the cables of one more `view` (the coverage plan's extra
-// capture) moved into its frame and added to its cable_grounds, so the site
-// keeps clear of them. The terrain stays that of the two fused views.
-std::shared_ptr<const CaptureOutcome> with_view_cables(const CaptureOutcome& fused,
-                                                       const CaptureOutcome& view);
+// Captures whose cables the site must keep clear of besides the two fused
+// views': the coverage plan's extra view, and the map of the survey before a
+// re-survey (a cable it saw does not go away when the new views miss it).
+// Either may be null.
+struct OtherCables {
+  const CaptureOutcome* extra_view = nullptr;
+  const CaptureOutcome* earlier_survey = nullptr;
+  bool empty() const { return !extra_view && !earlier_survey; }
+};
+
+// `fused` with the cables of `other` moved into its frame (and carried
+// across its ground) and added to its cable_grounds. The terrain stays that
+// of the two fused views.
+std::shared_ptr<const CaptureOutcome> with_other_cables(const CaptureOutcome& fused,
+                                                        const OtherCables& other);
 
 // The map the site is chosen on: the first two captures fused, with the
-// extra view's cables when there is one (`extra` may be null).
+// cables of `other`.
 std::shared_ptr<const CaptureOutcome> fuse_mission_captures(const CaptureOutcome& first,
                                                             const CaptureOutcome& second,
-                                                            const CaptureOutcome* extra,
+                                                            const OtherCables& other,
                                                             const AnalysisParams& params);
 
 // What the archive's fused analysis record says it is made of.
-const char* fused_map_label(bool with_extra_view);
+std::string fused_map_label(const OtherCables& other);
 
 }  // namespace nadir

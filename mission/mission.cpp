@@ -155,6 +155,11 @@ void Mission::enter(MissionState state) {
     case MissionState::ChooseSite:
       on_captures_complete();
       break;
+    case MissionState::Reposition:
+      move_commanded_ = false;
+      reposition_timed_out_ = false;
+      over_point_since_s_ = -1;
+      break;
     case MissionState::Lower:
       start_lowering();
       break;
@@ -200,6 +205,12 @@ bool Mission::confirm() {
       if (!yaw_timed_out_) return false;
       record(model_.operator_name + " re-commanded the rotation",
              ev::OperatorDecision{ev::Decision::RetryRotation, ""});
+      enter(model_.state);
+      return true;
+    case MissionState::Reposition:
+      if (!reposition_timed_out_) return false;
+      record(model_.operator_name + " re-commanded the move",
+             ev::OperatorDecision{ev::Decision::RetryMove, ""});
       enter(model_.state);
       return true;
     case MissionState::ChooseSite:
@@ -297,6 +308,57 @@ bool Mission::override_site(const std::string& reason) {
   return fire(Trigger::SiteOverridden, "Lowering the robot (override)");
 }
 
+bool Mission::resurvey(const std::string& reason) {
+  const bool blank = reason.find_first_not_of(" \t\r\n") == std::string::npos;
+  const CaptureOutcome* map = model_.site_capture();
+  if (model_.state != MissionState::ChooseSite || blank || !map) return false;
+  const SiteRecommendation& r = model_.recommended_site;
+  const bool selected = model_.site.row >= 0;
+  const int row = selected ? model_.site.row : r.promising_row;
+  const int col = selected ? model_.site.col : r.promising_col;
+  if (row < 0 || col < 0) return false;  // nothing on the map worth a closer look
+  const WorldPoint at = cell_world_position(*map, row, col);
+  const ev::ResurveyRequested request{at.east_m, at.north_m,           row,
+                                      col,       model_.resurveys + 1, reason};
+  const double distance_m =
+      std::hypot(at.east_m - vehicle_.pose.east_m, at.north_m - vehicle_.pose.north_m);
+  record(model_.operator_name +
+             format(" asked for a re-survey %.2f m away, over cell (%.0f, %.0f)", distance_m, row,
+                    col) +
+             (selected ? "" : " (the refused place that came nearest)") + ": " + reason,
+         request);
+  clear_alarm(alarm_key::kNoSite, "re-surveying");
+  return fire(Trigger::ResurveyRequested, "Flying to the re-survey point");
+}
+
+// Over the new point, held still for the settle time, before capturing:
+// a capture taken while moving would be of another place than its pose says.
+void Mission::update_reposition() {
+  if (!model_.resurvey_target) return;
+  const ev::ResurveyRequested& to = *model_.resurvey_target;
+  if (!move_commanded_ && link_ready()) {
+    devices_.vehicle->command_move_to(to.north_m, to.east_m);
+    move_commanded_ = true;
+  }
+  const VehiclePoseRecord& p = vehicle_.pose;
+  const bool over = move_commanded_ && std::hypot(to.east_m - p.east_m, to.north_m - p.north_m) <=
+                                           config_.site_tolerance_m;
+  if (!over) {
+    over_point_since_s_ = -1;
+  } else if (over_point_since_s_ < 0) {
+    over_point_since_s_ = now_s();
+  } else if (now_s() - over_point_since_s_ >= config_.yaw_settle_s) {
+    fire(Trigger::PositionReached, "Over the re-survey point; capturing the terrain again");
+    return;
+  }
+  if (!reposition_timed_out_ && now_s() - state_entered_s_ > config_.lower_timeout_s) {
+    reposition_timed_out_ = true;
+    raise_alarm(alarm_key::kRepositionTimeout, AlarmSeverity::Caution,
+                format("Not over the re-survey point after %.0f s (Enter re-commands the move)",
+                       config_.lower_timeout_s));
+  }
+}
+
 bool Mission::abort(const std::string& reason) {
   return stop(model_.operator_name + " aborted the mission: " + reason, reason);
 }
@@ -328,6 +390,9 @@ void Mission::update() {
     case MissionState::Rotate:
     case MissionState::Rotate3:
       update_rotate();
+      break;
+    case MissionState::Reposition:
+      update_reposition();
       break;
     case MissionState::Lower:
       update_lower();
@@ -372,7 +437,7 @@ void Mission::start_capture(int index) {
     CaptureWork::Result r;
     r.records = encode_capture(*outcome, params);
     if (first) r.fused_map = fuse_captures(*first, *outcome, params);
-    if (r.fused_map) r.fused_record = encode_analysis(*r.fused_map, params, fused_map_label(false));
+    if (r.fused_map) r.fused_record = encode_analysis(*r.fused_map, params, fused_map_label({}));
     r.outcome = std::move(outcome);
     return r;
   };
@@ -474,16 +539,17 @@ void Mission::on_captures_complete() {
   // Fused on the capture worker; a mission resumed from its archive fuses
   // here. The extra view adds its cables only: moving them is cheap.
   const CaptureOutcome* extra = model_.capture(kExtraCaptureIndex);
+  const OtherCables other{extra, model_.earlier_survey_map.get()};
   if (!fused_map_ || fused_map_->t_s != model_.capture(2)->t_s) {
-    fused_map_ = fuse_mission_captures(*model_.capture(1), *model_.capture(2), extra,
+    fused_map_ = fuse_mission_captures(*model_.capture(1), *model_.capture(2), other,
                                        model_.analysis_params);
     if (fused_map_)
       store_.record_analysis(mission_id_, encode_analysis(*fused_map_, model_.analysis_params,
-                                                          fused_map_label(extra != nullptr)));
-  } else if (extra) {
-    fused_map_ = with_view_cables(*fused_map_, *extra);
+                                                          fused_map_label(other)));
+  } else if (!other.empty()) {
+    fused_map_ = with_other_cables(*fused_map_, other);
     store_.record_analysis(
-        mission_id_, encode_analysis(*fused_map_, model_.analysis_params, fused_map_label(true)));
+        mission_id_, encode_analysis(*fused_map_, model_.analysis_params, fused_map_label(other)));
   }
   const ev::SiteProposed proposal =
       propose_site(*model_.capture(1), *model_.capture(2), model_.analysis_params.matching,

@@ -64,6 +64,7 @@ class Mission final : public MissionControl {
   bool finish_despite_concerns() override;
   bool interrupt(const std::string& reason) override;
   bool take_over_search() override;
+  bool resurvey(const std::string& reason) override;
 
   // Steps the vehicle, records its telemetry, collects finished work, checks
   // timeouts.
@@ -120,6 +121,7 @@ class Mission final : public MissionControl {
   // to an extra view (Rotate3).
   bool plan_extra_capture();
   void update_rotate();
+  void update_reposition();
   void start_lowering();
   void update_lower();
   void update_track();
@@ -154,6 +156,8 @@ class Mission final : public MissionControl {
   double yaw_within_since_s_ = -1;
   bool yaw_timed_out_ = false;
   bool lower_timed_out_ = false;
+  bool reposition_timed_out_ = false;
+  double over_point_since_s_ = -1;  // hovering within tolerance of the re-survey point
   // Commands a step owes the vehicle, sent once the link takes them.
   bool yaw_commanded_ = false;
   bool move_commanded_ = false;

@@ -47,6 +47,9 @@ class MissionControl {
   virtual bool interrupt(const std::string& /*reason*/) { return false; }
   // The operator takes over from the search for a lost robot (the UAV holds).
   virtual bool take_over_search() { return false; }
+  // At Choose site: fly over the selected cell (or, with none selected, the
+  // refused place that came nearest) and survey again from there.
+  virtual bool resurvey(const std::string& /*reason*/) { return false; }
 
   // Settings. The analysis parameters change only before the mission starts
   // (both captures must be analysed alike); the operator's name at any time.

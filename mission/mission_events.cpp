@@ -81,12 +81,14 @@ const char* decision_name(ev::Decision d) {
       return "interrupt";
     case ev::Decision::TakeOverSearch:
       return "take_over_search";
+    case ev::Decision::RetryMove:
+      return "retry_move";
   }
   return "start";
 }
 
 ev::Decision decision_from_name(const std::string& name) {
-  for (int d = 0; d <= int(ev::Decision::TakeOverSearch); ++d)
+  for (int d = 0; d <= int(ev::Decision::RetryMove); ++d)
     if (name == decision_name(ev::Decision(d))) return ev::Decision(d);
   throw DecodeError{"unknown decision \"" + name + "\""};
 }
@@ -153,6 +155,7 @@ NADIR_EVENT_KIND(CaptureAnalysed, "capture_analysed", Note);
 NADIR_EVENT_KIND(RotationCommanded, "rotation_commanded", Note);
 NADIR_EVENT_KIND(CoveragePlanned, "coverage_planned", Note);
 NADIR_EVENT_KIND(SiteProposed, "site_proposed", Note);
+NADIR_EVENT_KIND(ResurveyRequested, "resurvey_requested", Decision);
 NADIR_EVENT_KIND(SiteChosen, "site_chosen", Decision);
 NADIR_EVENT_KIND(SiteRefused, "site_refused", Note);
 NADIR_EVENT_KIND(SiteAccepted, "site_accepted", Decision);
@@ -244,12 +247,23 @@ ev::CoveragePlanned from_data(const json& j, Tag<ev::CoveragePlanned>) {
   return e;
 }
 
+json to_data(const ev::ResurveyRequested& e) {
+  return {{"east_m", e.east_m}, {"north_m", e.north_m}, {"row", e.row},
+          {"col", e.col},       {"round", e.round},     {"reason", e.reason}};
+}
+ev::ResurveyRequested from_data(const json& j, Tag<ev::ResurveyRequested>) {
+  return {field<double>(j, "east_m"), field<double>(j, "north_m"), field<int>(j, "row"),
+          field<int>(j, "col"),       field<int>(j, "round"),      field<std::string>(j, "reason")};
+}
+
 json recommendation_json(const SiteRecommendation& r) {
   return {{"found", r.found},
           {"row", r.row},
           {"col", r.col},
           {"clearance_m", distance_json(r.clearance_m)},
-          {"reason", r.reason}};
+          {"reason", r.reason},
+          {"promising_row", r.promising_row},
+          {"promising_col", r.promising_col}};
 }
 SiteRecommendation recommendation_from(const json& j) {
   SiteRecommendation r;
@@ -258,6 +272,8 @@ SiteRecommendation recommendation_from(const json& j) {
   r.col = field<int>(j, "col");
   r.clearance_m = distance_field(j, "clearance_m");
   r.reason = field<std::string>(j, "reason");
+  r.promising_row = field_or<int>(j, "promising_row", -1);  // missions before re-surveys
+  r.promising_col = field_or<int>(j, "promising_col", -1);
   return r;
 }
 

@@ -66,6 +66,14 @@ struct CoveragePlanned {
   std::vector<std::pair<double, double>> uncovered_deg;  // [from, to) world orientations
   double extra_yaw_deg = 0;
 };
+// No site passed (or the operator wants a better look): the UAV flies to
+// hover over (east_m, north_m) and the survey starts over from there.
+struct ResurveyRequested {
+  double east_m = 0, north_m = 0;  // world position to hover over
+  int row = -1, col = -1;          // the cell of the old map it is over
+  int round = 1;                   // 1 = the first re-survey
+  std::string reason;
+};
 // Both captures compared: the cables matched across the measured rotation
 // and the site the console proposes from both views.
 struct SiteProposed {
@@ -147,8 +155,9 @@ enum class Decision {
   Finish,
   Abort,
   CloseInterrupted,
-  Interrupt,      // the console was quit mid-mission
-  TakeOverSearch  // the operator stopped the search for a lost robot
+  Interrupt,       // the console was quit mid-mission
+  TakeOverSearch,  // the operator stopped the search for a lost robot
+  RetryMove        // the re-survey's move, commanded again after its timeout
 };
 struct OperatorDecision {
   Decision decision = Decision::Start;
@@ -209,11 +218,12 @@ struct Note {};  // anything else worth keeping; the event's text says it
 using EventPayload =
     std::variant<ev::MissionOpened, ev::StateChanged, ev::CaptureStarted, ev::CaptureFailed,
                  ev::CaptureAnalysed, ev::RotationCommanded, ev::CoveragePlanned, ev::SiteProposed,
-                 ev::SiteChosen, ev::SiteRefused, ev::SiteAccepted, ev::SiteOverridden,
-                 ev::LowerProgress, ev::AlarmRaised, ev::AlarmAcknowledged, ev::AlarmCleared,
-                 ev::AlarmShelved, ev::AlarmUnshelved, ev::OperatorDecision, ev::OperatorChanged,
-                 ev::SettingsChanged, ev::Telemetry, ev::TrackSample, ev::NadirFrame, ev::TrackLost,
-                 ev::TrackRegained, ev::RobotSearch, ev::LinkReport, ev::MissionResumed, ev::Note>;
+                 ev::ResurveyRequested, ev::SiteChosen, ev::SiteRefused, ev::SiteAccepted,
+                 ev::SiteOverridden, ev::LowerProgress, ev::AlarmRaised, ev::AlarmAcknowledged,
+                 ev::AlarmCleared, ev::AlarmShelved, ev::AlarmUnshelved, ev::OperatorDecision,
+                 ev::OperatorChanged, ev::SettingsChanged, ev::Telemetry, ev::TrackSample,
+                 ev::NadirFrame, ev::TrackLost, ev::TrackRegained, ev::RobotSearch, ev::LinkReport,
+                 ev::MissionResumed, ev::Note>;
 
 struct MissionEvent {
   double t_s = 0;  // mission time

@@ -70,6 +70,12 @@ struct MissionModel {
   // (view 2's grid in older missions), clear of the cables of both views.
   SiteRecommendation recommended_site;
   SiteChoice site;
+  // Re-surveys so far, and where the latest one flew (set once there was one).
+  int resurveys = 0;
+  std::optional<ev::ResurveyRequested> resurvey_target;
+  // The map of the survey before the latest re-survey: the cables it saw are
+  // hazards of every later map too (fused_capture.h, OtherCables).
+  std::shared_ptr<const CaptureOutcome> earlier_survey_map;
   ev::LowerProgress lower;  // the lowering step's progress
 
   AlarmList alarms;

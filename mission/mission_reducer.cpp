@@ -39,6 +39,20 @@ struct Reducer {
   }
   void operator()(const ev::RotationCommanded& r) { m.rotation_target_yaw_deg = r.target_yaw_deg; }
   void operator()(const ev::CoveragePlanned& p) { m.coverage = p; }
+  // The survey starts over: what it found stays in the log and the archive,
+  // the model waits for the new captures.
+  void operator()(const ev::ResurveyRequested& r) {
+    m.resurveys = r.round;
+    m.resurvey_target = r;
+    if (m.fused_map) m.earlier_survey_map = m.fused_map;  // its cables stay hazards
+    for (auto& c : m.captures) c.reset();
+    m.extra_capture.reset();
+    m.coverage.reset();
+    m.cable_views.reset();
+    m.fused_map.reset();
+    m.recommended_site = {};
+    m.site = {};
+  }
   void operator()(const ev::SiteProposed& p) {
     m.measured_rotation_deg = p.measured_rotation_deg;
     m.cable_views = p.cable_views;

@@ -31,6 +31,8 @@ const char* mission_state_name(MissionState state) {
       return "Capture3";
     case MissionState::ChooseSite:
       return "ChooseSite";
+    case MissionState::Reposition:
+      return "Reposition";
     case MissionState::Lower:
       return "Lower";
     case MissionState::Track:
@@ -54,6 +56,7 @@ int mission_step_number(MissionState state) {
     case MissionState::Idle:
       return 0;
     case MissionState::Capture1:
+    case MissionState::Reposition:
       return 1;
     case MissionState::Rotate:
       return 2;

@@ -16,6 +16,9 @@ enum class MissionState {
   Rotate3,
   Capture3,
   ChooseSite,
+  // The operator asked for a re-survey: the UAV flies over the place to look
+  // at again, then the survey starts over (Capture1).
+  Reposition,
   Lower,
   Track,
   Done,
@@ -30,11 +33,13 @@ enum class Trigger {
   // the second capture is analysed, but the measured yaws leave cable
   // orientations inside both views' blind cones (coverage_plan.h)
   OrientationsUncovered,
-  SiteAccepted,    // operator accepted a site that passed every check
-  SiteOverridden,  // operator overrode a failed check, with a reason
-  TouchDown,       // the robot is on the ground
-  Finish,          // operator ends the tracking
-  Abort,           // operator aborts (from any state but Done/Aborted)
+  SiteAccepted,       // operator accepted a site that passed every check
+  SiteOverridden,     // operator overrode a failed check, with a reason
+  ResurveyRequested,  // operator: survey again from over another place
+  PositionReached,    // the vehicle hovers over the re-survey point
+  TouchDown,          // the robot is on the ground
+  Finish,             // operator ends the tracking
+  Abort,              // operator aborts (from any state but Done/Aborted)
 };
 
 struct Transition {
@@ -55,6 +60,8 @@ inline constexpr Transition kTransitions[] = {
     {MissionState::Capture3, Trigger::CaptureAnalysed, MissionState::ChooseSite},
     {MissionState::ChooseSite, Trigger::SiteAccepted, MissionState::Lower},
     {MissionState::ChooseSite, Trigger::SiteOverridden, MissionState::Lower},
+    {MissionState::ChooseSite, Trigger::ResurveyRequested, MissionState::Reposition},
+    {MissionState::Reposition, Trigger::PositionReached, MissionState::Capture1},
     {MissionState::Lower, Trigger::TouchDown, MissionState::Track},
     {MissionState::Track, Trigger::Finish, MissionState::Done},
 };
@@ -67,7 +74,8 @@ const char* mission_state_name(MissionState state);
 std::optional<MissionState> mission_state_from_name(std::string_view name);
 // 1-based step number of the operator's checklist (Idle = 0). The extra
 // view (Rotate3, Capture3) is part of step 3, Recapture: the checklist keeps
-// its seven steps whether or not the plan needs it.
+// its seven steps whether or not the plan needs it. A re-survey's flight
+// (Reposition) starts step 1 over.
 int mission_step_number(MissionState state);
 
 }  // namespace nadir

@@ -80,6 +80,25 @@ StepGuidance extra_rotate_guidance(const MissionModel& m) {
   return g;
 }
 
+StepGuidance reposition_guidance(const MissionModel& m) {
+  StepGuidance g;
+  g.title = "1. Re-survey: flying to the new point";
+  if (m.resurvey_target) {
+    const double to_go_m = std::hypot(m.resurvey_target->east_m - m.vehicle.pose.east_m,
+                                      m.resurvey_target->north_m - m.vehicle.pose.north_m);
+    g.instruction =
+        format("Re-survey %.0f: %.2f m to go to hover over cell (%.0f, %.0f) of the old map.",
+               m.resurvey_target->round, to_go_m, m.resurvey_target->row, m.resurvey_target->col);
+  }
+  if (alarm_open(m, alarm_key::kRepositionTimeout)) {
+    g.blocking.push_back("the vehicle did not reach the re-survey point");
+    g.primary_label = "Re-command the move";
+    g.primary_enabled = true;
+  }
+  g.next = "Capture the terrain again from there";
+  return g;
+}
+
 StepGuidance site_guidance(const MissionModel& m) {
   StepGuidance g;
   g.title = "4. Choose site";
@@ -93,6 +112,10 @@ StepGuidance site_guidance(const MissionModel& m) {
   else
     g.instruction = "No site recommended. Click a cell to see what it lacks.";
   if (!g.blocking.empty()) g.instruction += " Acknowledge the warnings or override with a reason.";
+  if (m.site.row < 0 && m.recommended_site.promising_row >= 0)
+    g.instruction += " Or re-survey (R): fly over the place that came nearest and look again.";
+  else if (!g.blocking.empty())
+    g.instruction += " Or re-survey (R) over the selected cell.";
   g.next = "Lower the robot on the tether";
   g.primary_label = "Accept site";
   g.primary_enabled = g.blocking.empty();
@@ -135,6 +158,9 @@ StepGuidance live_guidance(const MissionModel& m) {
       break;
     case MissionState::ChooseSite:
       g = site_guidance(m);
+      break;
+    case MissionState::Reposition:
+      g = reposition_guidance(m);
       break;
     case MissionState::Lower:
       g.title = "5. Lower";
@@ -194,6 +220,12 @@ std::string replay_instruction(const MissionModel& m) {
                        (m.site.by == ev::ChosenBy::Recommendation ? ", the recommendation."
                                                                   : ", chosen by the operator.")
                  : std::string("No site was chosen yet.");
+    case MissionState::Reposition:
+      return m.resurvey_target
+                 ? m.resurvey_target->reason.empty()
+                       ? "Flying to a re-survey point."
+                       : "Flying to a re-survey point: " + m.resurvey_target->reason + "."
+                 : "Flying to a re-survey point.";
     case MissionState::Lower:
       return format("Lowering the robot: %.2f m of tether out, altitude %.2f m.",
                     m.vehicle.pose.tether_m, m.vehicle.pose.altitude_m);

@@ -56,6 +56,7 @@ const char* state_color(MissionState s) {
       return "#64b5f6";
     case MissionState::Rotate:
     case MissionState::Rotate3:
+    case MissionState::Reposition:
       return "#ba68c8";
     case MissionState::Capture2:
     case MissionState::Capture3:

@@ -39,6 +39,9 @@ void Console::apply(Action a) {
     case Action::AckAll:
       mission_.acknowledge_all();
       break;
+    case Action::Resurvey:
+      MissionPanel::resurvey(mission_);
+      break;
     case Action::Help:
       settings_.help = !settings_.help;
       break;

@@ -12,6 +12,9 @@ constexpr KeyBinding kBindings[] = {
     {GLFW_KEY_KP_ENTER, false, Action::Primary, "", ""},
     {GLFW_KEY_K, false, Action::AckOldest, "K", "acknowledge the oldest open alarm"},
     {GLFW_KEY_K, true, Action::AckAll, "Ctrl+K", "acknowledge all open alarms"},
+    {GLFW_KEY_R, false, Action::Resurvey, "R",
+     "choose site: fly over the selected cell (or the refused place that came nearest) and "
+     "survey again"},
     {GLFW_KEY_SLASH, false, Action::Help, "? or H", "this help"},
     {GLFW_KEY_H, false, Action::Help, "", ""},
     {GLFW_KEY_ESCAPE, false, Action::Close, "Esc", "close help or a dialog"},

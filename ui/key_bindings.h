@@ -21,6 +21,7 @@ enum class Action {
   CycleCapture,  // V: capture 1, capture 2, both side by side
   TogglePlanes,  // B
   ToggleCables,  // P
+  Resurvey,      // R: at Choose site, survey again over the selected cell
   ColorSlope,    // F1 .. F5
   ColorNeighbor,
   ColorAcceptable,

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "mission/finish_checks.h"
+#include "mission/site_checks.h"
 #include "mission/step_guidance.h"
 #include "ui/confirm_policy.h"
 #include "ui/step_list.h"
@@ -78,6 +79,19 @@ std::string hold_label(const MissionModel& m, const StepGuidance& g) {
 }
 
 }  // namespace
+
+bool MissionPanel::resurvey(MissionControl& mission) {
+  const MissionModel& m = mission.model();
+  return mission.resurvey(m.site.row >= 0 ? "a closer look at the selected cell"
+                                          : "no safe site; a closer look at the place that came "
+                                            "nearest");
+}
+
+// Whether R would re-survey now (the button is shown only then).
+static bool can_resurvey(const MissionModel& m) {
+  return m.state == MissionState::ChooseSite &&
+         (m.site.row >= 0 ? !site_blockers(m).empty() : m.recommended_site.promising_row >= 0);
+}
 
 bool MissionPanel::primary(MissionControl& mission) {
   const MissionModel& m = mission.model();
@@ -179,13 +193,23 @@ void MissionPanel::draw_actions(MissionControl& mission, const PanelKeys& keys) 
     ImGui::PopStyleColor();
     ImGui::EndDisabled();
   }
-  // 2. Override, only while a blocked site is chosen; its place stays empty otherwise.
-  if (m.state == MissionState::ChooseSite && !g.blocking.empty() && m.site.row >= 0) {
-    if (ImGui::Button("Override the checks with a reason...", {w, kSecondaryH}))
+  // 2. Override, only while a blocked site is chosen, beside the re-survey;
+  // their place stays empty otherwise.
+  const bool can_override = m.state == MissionState::ChooseSite && !g.blocking.empty() &&
+                            m.site.row >= 0 && mission.live();
+  const bool resurveyable = can_resurvey(m) && mission.live();
+  const float half = (w - ImGui::GetStyle().ItemSpacing.x) / 2;
+  if (can_override) {
+    if (ImGui::Button("Override the checks with a reason...",
+                      {resurveyable ? half : w, kSecondaryH}))
       open_override_ = true;
-  } else {
-    ImGui::Dummy({w, kSecondaryH});
+    if (resurveyable) ImGui::SameLine();
   }
+  if (resurveyable) {
+    if (ImGui::Button("Re-survey here  [R]", {can_override ? half : w, kSecondaryH}))
+      resurvey(mission);
+  }
+  if (!can_override && !resurveyable) ImGui::Dummy({w, kSecondaryH});
   // 3. Abort, always at the foot of the panel.
   ImGui::BeginDisabled(is_terminal(m.state));
   ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.55f, 0.12f, 0.12f, 1));

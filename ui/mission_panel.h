@@ -24,6 +24,9 @@ class MissionPanel {
   // Enter tapped: the primary action when it needs no hold (start, retry,
   // re-command); for lowering or finishing only a reminder to hold.
   bool primary(MissionControl& mission);
+  // R or the button at Choose site: survey again over the selected cell, or
+  // with none, the refused place that came nearest. False when it does not apply.
+  static bool resurvey(MissionControl& mission);
   // A dialog is open: keys belong to it.
   bool dialog_open() const { return abort_open_ || override_open_; }
   void close_dialogs() { close_requested_ = true; }

@@ -45,6 +45,7 @@ ImU32 state_band_color(MissionState state) {
       return IM_COL32(60, 110, 180, 255);
     case MissionState::Rotate:
     case MissionState::Rotate3:
+    case MissionState::Reposition:
       return IM_COL32(120, 90, 170, 255);
     case MissionState::ChooseSite:
       return IM_COL32(200, 150, 40, 255);

@@ -44,6 +44,7 @@ struct SitesExperimentOptions {
   std::string json_out;
   std::string params_file;   // analysis parameters (JSON); empty: the defaults
   bool list_unsafe = false;  // print every clearly unsafe cell accepted
+  int resurveys = 0;         // the scripted operator's re-surveys when no site passes
 };
 
 struct SeedRange {
@@ -98,6 +99,7 @@ struct SiteRow {
   double x_m = kNaN, y_m = kNaN;
   SiteTruth truth{kNaN, kNaN, kNaN, false};
   double tool_cable_m = kNaN;  // nearest_cable_m; infinity: no cable seen
+  int resurveys = 0;           // the scripted operator's, before a site passed or it gave up
   bool touched_down = false;
   Eigen::Vector3d touchdown_m = Eigen::Vector3d::Constant(kNaN);
   double tilt_deg = kNaN;
@@ -214,7 +216,9 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams
   if (Status s = mission.open(sim_mission_info("experiment", o.scene, seed, config, **sim)); !s)
     return s.error();
   const MissionModel& m = mission.model();
-  AutoOperator op(mission, nullptr);
+  AutoOperatorScript script;
+  script.max_resurveys = o.resurveys;
+  AutoOperator op(mission, nullptr, script);
   while (m.state != MissionState::Track && !is_terminal(m.state) && m.t_s <= 600) {
     op.act();
     clock.advance(0.1);
@@ -224,6 +228,7 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams
   SiteRow r;
   r.seed = seed;
   r.outcome = outcome_of(m);
+  r.resurveys = m.resurveys;
   judge_site(m, *world, rule, &r);
   if (m.state == MissionState::Track)
     if (const auto touchdown = (*sim)->touchdown_truth()) {
@@ -263,7 +268,9 @@ std::string num(double v, const char* format = "%.3f") {
 }
 
 std::string refusal_text(const SiteRow& r) {
-  if (!r.refused()) return "";
+  const std::string resurveyed =
+      r.resurveys > 0 ? "after " + std::to_string(r.resurveys) + " re-survey(s)" : "";
+  if (!r.refused()) return resurveyed;
   if (r.centres.safe_in_view < 0) return "unknown";
   if (r.centres.safe_in_view == 0) return "correct";
   const std::string verdict = r.centres.safe_analysed > 0 ? "false" : "false (left band only)";
@@ -295,7 +302,8 @@ void print_row(const SiteRow& r) {
 struct Totals {
   int missions = 0, chosen = 0, safe = 0, under_cable = 0, tilted = 0;
   int refusals = 0, correct_refusals = 0, false_in_view = 0, false_analysed = 0;
-  int correct_with_tool_disc = 0;  // refusals with no safe centre for the tool's disc
+  int correct_with_tool_disc = 0;     // refusals with no safe centre for the tool's disc
+  int resurveyed = 0, resurveys = 0;  // missions that re-surveyed, re-surveys in all
   double tool_disc_m = kNaN;
   int tool_saw_no_cable = 0;     // a true elevated cable, none seen by the tool
   std::vector<double> errors_m;  // tool - truth where both are finite
@@ -347,6 +355,8 @@ Totals totals_of(const std::vector<SiteRow>& rows) {
     t.under_cable += r.chosen && r.under_cable;
     t.tilted += r.touched_down && r.tilt_deg > kTiltLimitDeg;
     add_refusal(r, &t);
+    t.resurveyed += r.resurveys > 0;
+    t.resurveys += r.resurveys;
     add_cable_error(r, &t);
     t.cells.add(r.cells);
     t.flat_cells.add(r.flat_cells);
@@ -432,6 +442,9 @@ void print_totals(const Totals& t, const SiteTruthRule& rule, bool list_unsafe) 
   if (t.refusals > 0 && std::isfinite(t.tool_disc_m))
     std::printf("  judged with the tool's disc (%.2f m: footprint, margin and sway): correct %d\n",
                 t.tool_disc_m, t.correct_with_tool_disc);
+  if (t.resurveys > 0)
+    std::printf("re-surveys (--resurveys): %d missions re-surveyed, %d re-surveys in all\n",
+                t.resurveyed, t.resurveys);
   print_cable_error(t);
   print_confusion(t.cells);
   print_flat_cells(t.flat_cells, list_unsafe);
@@ -481,6 +494,7 @@ nlohmann::json row_json(const SiteRow& r) {
   if (r.refused()) refusal = refusal_text(r);
   return {{"seed", r.seed},
           {"outcome", r.outcome},
+          {"resurveys", r.resurveys},
           {"site", site},
           {"truly_safe", r.chosen ? nlohmann::json(r.truth.safe) : nullptr},
           {"slope_deg", finite_or_null(r.truth.slope_deg)},
@@ -510,6 +524,8 @@ nlohmann::json totals_json(const Totals& t) {
           {"sites_under_cable", t.under_cable},
           {"touchdowns_tilted_over_10_deg", t.tilted},
           {"refusals", t.refusals},
+          {"resurveyed_missions", t.resurveyed},
+          {"resurveys", t.resurveys},
           {"correct_refusals", t.correct_refusals},
           {"false_refusals_in_view", t.false_in_view},
           {"correct_refusals_with_tool_disc", t.correct_with_tool_disc},
@@ -583,6 +599,11 @@ const RegisterCommand kExperimentSites{
           ->capture_default_str();
       sub.add_option("--seeds", o->seeds, "simulator seeds: N or A-B")->capture_default_str();
       sub.add_option("--json", o->json_out, "write the missions and totals as JSON");
+      sub.add_option("--resurveys", o->resurveys,
+                     "when no site passes, the scripted operator re-surveys over the place that "
+                     "came nearest, up to N times")
+          ->capture_default_str()
+          ->check(CLI::Range(0, 10));
       sub.add_option("--params", o->params_file,
                      "analysis parameters (JSON, as ~/.config/nadir/analysis.json)");
       sub.add_flag("--list-unsafe", o->list_unsafe,

@@ -39,9 +39,10 @@ struct MissionOptions {
   std::string operator_name = "operator";
   double max_time_s = 900;
   double rotation_deg = MissionConfig{}.rotation_deg;  // the turn between the two views
-  std::int64_t resume_id = 0;                          // continue this mission after a crash
-  std::int64_t close_id = 0;                           // end this mission as "interrupted"
-  std::string vehicle;  // a MAVLink vehicle (udp://...) instead of the in-process one
+  int resurveys = 0;           // --auto: re-surveys when no site passes, before giving up
+  std::int64_t resume_id = 0;  // continue this mission after a crash
+  std::int64_t close_id = 0;   // end this mission as "interrupted"
+  std::string vehicle;         // a MAVLink vehicle (udp://...) instead of the in-process one
   double link_wait_s = 30;
   std::string key_file;  // the archive's HMAC key
   // With a vehicle behind a link, the mission clock follows the vehicle's:
@@ -176,8 +177,10 @@ int run_mission(const MissionOptions& o) {
 int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteMissionStore& store,
                   const MissionOptions& o, const std::string& archive) {
   SimDevices* devices = &sim;
-  AutoOperator auto_operator(mission,
-                             [devices](double f, double t) { devices->drive_robot(f, t); });
+  AutoOperatorScript script;
+  script.max_resurveys = o.resurveys;
+  AutoOperator auto_operator(
+      mission, [devices](double f, double t) { devices->drive_robot(f, t); }, script);
   std::size_t printed = 0;
   MissionState shown = MissionState::Aborted;
   while (!is_terminal(mission.model().state)) {
@@ -373,6 +376,11 @@ const RegisterCommand kMission{
                      "cone (10 deg) the mission adds an extra view")
           ->capture_default_str()
           ->check(positive_up_to(180));
+      sub.add_option("--resurveys", o->resurveys,
+                     "--auto: when no site passes, fly over the place that came nearest and "
+                     "survey again, up to N times (0: give up, outcome no_safe_site)")
+          ->capture_default_str()
+          ->check(CLI::Range(0, 10));
       sub.add_option("--max-time-s", o->max_time_s, "abort after this much mission time")
           ->capture_default_str()
           ->check(positive_up_to(86400));

@@ -80,19 +80,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The ground a cable's line is carried across: the grid's cells and
-// kCableLineReachM all round.
-GroundBox reach_of(const PlaneGrid& grid) {
-  GroundBox b{1e30, -1e30, 1e30, -1e30};
-  for (const CellPlane& c : grid.cells) {
-    if (c.points == 0) continue;
-    b.x_min_m = std::min(b.x_min_m, c.x_min_m), b.x_max_m = std::max(b.x_max_m, c.x_max_m);
-    b.y_min_m = std::min(b.y_min_m, c.y_min_m), b.y_max_m = std::max(b.y_max_m, c.y_max_m);
-  }
-  return {b.x_min_m - kCableLineReachM, b.x_max_m + kCableLineReachM, b.y_min_m - kCableLineReachM,
-          b.y_max_m + kCableLineReachM};
-}
-
 // Where a pixel without a cable point of its own sees the cable: its ray at
 // the cable's median depth (the ground's median depth less the cable's
 // median height), or, with no depth known, the ray's ground shadow.
@@ -134,7 +121,8 @@ CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGr
     cable_depth_m = median(ground_depths) - g.height_m;
   }
   g.line = fit_cable_line(own);
-  if (g.line.fitted) g.below_m = sample_cable_line(g.line, reach_of(grid), kCableLineSpacingM);
+  if (g.line.fitted)
+    g.below_m = sample_cable_line(g.line, cable_line_reach(grid), kCableLineSpacingM);
   if (!g.below_m.empty()) return g;
   for (const CablePoint& p : own) g.below_m.push_back({p.x_m, p.y_m, g.height_m});
   for (PixelRC px : without)
@@ -152,6 +140,17 @@ std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid&
   const PixelPoints at(cloud);
   for (const Cable& cable : cables) grounds.push_back(locate(cloud, at, grid, cable, min_height_m));
   return grounds;
+}
+
+GroundBox cable_line_reach(const PlaneGrid& grid) {
+  GroundBox b{1e30, -1e30, 1e30, -1e30};
+  for (const CellPlane& c : grid.cells) {
+    if (c.points == 0) continue;
+    b.x_min_m = std::min(b.x_min_m, c.x_min_m), b.x_max_m = std::max(b.x_max_m, c.x_max_m);
+    b.y_min_m = std::min(b.y_min_m, c.y_min_m), b.y_max_m = std::max(b.y_max_m, c.y_max_m);
+  }
+  return {b.x_min_m - kCableLineReachM, b.x_max_m + kCableLineReachM, b.y_min_m - kCableLineReachM,
+          b.y_max_m + kCableLineReachM};
 }
 
 std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds) {

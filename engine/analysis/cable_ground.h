@@ -43,6 +43,10 @@ std::vector<CableGround> locate_cables(const PointCloud& cloud, const PlaneGrid&
                                        const std::vector<Cable>& cables,
                                        double min_height_m = 0.05);
 
+// The ground a cable's line is carried across on `grid`: its cells with
+// points and kCableLineReachM all round.
+GroundBox cable_line_reach(const PlaneGrid& grid);
+
 // The below_m points of every cable, for the site to keep its distance from.
 std::vector<GroundPoint> cable_hazards(const std::vector<CableGround>& grounds);
 

@@ -341,6 +341,10 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
   }
   if (roomy.empty()) {
     site.reason = no_room_reason(in, all);
+    const auto most = std::max_element(all.begin(), all.end(), [](const auto& x, const auto& y) {
+      return x.a.clearance_m() < y.a.clearance_m();
+    });
+    if (most != all.end()) site.promising_row = most->a.row, site.promising_col = most->a.col;
     return site;
   }
   // Most clearance first; clearances within a micrometre are ties, and the
@@ -386,6 +390,8 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
                     in.params.require_room ? "with room and clear of cables" : "clear of cables",
                     unseen, tilted, stepped) +
                 best_refused->failures.front();
+  site.promising_row = best_refused->row;
+  site.promising_col = best_refused->col;
   return site;
 }
 

@@ -62,6 +62,10 @@ struct SiteRecommendation {
   int row = -1, col = -1;  // grid cell
   double clearance_m = 0;  // SiteAssessment::clearance_m of that cell
   std::string reason;      // why none was found, when found is false
+  // When none was found: the refused place that came nearest (the most
+  // clearance), where a re-survey from straight above may see enough; -1
+  // when no cell had ground a site could be on.
+  int promising_row = -1, promising_col = -1;
 };
 
 // The measures of cell (row, col); a failure for each rule it breaks:

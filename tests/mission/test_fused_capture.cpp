@@ -96,14 +96,27 @@ TEST(FusedCapture, FillsTheSecondViewsHolesAndWidensItsArea) {
   EXPECT_NEAR(double(f.height) / g.rows, double(c2.height) / g2.rows, 1e-9);
   EXPECT_NEAR(g.fx_px, g2.fx_px, 0.01 * g2.fx_px);
   // Both views' cables are hazards of the map; a cable both views saw is
-  // one cable of the map, with both views' ground under it.
+  // one cable of the map, with both views' ground under it, and view 1's
+  // line is carried across the whole map (which reaches beyond view 1).
   ASSERT_EQ(v.first->analysis.cable_grounds.size(), 2u);
   ASSERT_EQ(v.second->analysis.cable_grounds.size(), 2u);
   EXPECT_EQ(fused->analysis.cable_grounds.size(), 2u) << "the same two cables in both views";
   std::size_t below = 0;
   for (const CaptureOutcome* view : {v.first.get(), v.second.get()})
     for (const CableGround& c : view->analysis.cable_grounds) below += c.below_m.size();
-  EXPECT_EQ(cable_hazards(fused->analysis.cable_grounds).size(), below);
+  EXPECT_GT(cable_hazards(fused->analysis.cable_grounds).size(), below);
+  const GroundBox map = cable_line_reach(g);
+  const double r = kCableLineReachM;  // the map's cells: its reach less the margin
+  for (const CableGround& c : fused->analysis.cable_grounds) {
+    bool before = false, after = false;  // samples beyond the cells at both ends
+    for (const GroundPoint& p : c.below_m) {
+      const bool outside = p.x_m < map.x_min_m + r || p.x_m > map.x_max_m - r ||
+                           p.y_m < map.y_min_m + r || p.y_m > map.y_max_m - r;
+      const double s = (p.x_m - c.line.x0_m) * c.line.dir_x + (p.y_m - c.line.y0_m) * c.line.dir_y;
+      before |= outside && s < 0, after |= outside && s > 0;
+    }
+    EXPECT_TRUE(before && after) << "across the whole map";
+  }
   int valid = 0, valid2 = 0;
   for (const CellPlane& c : g.cells) valid += c.valid;
   for (const CellPlane& c : g2.cells) valid2 += c.valid;

@@ -109,6 +109,7 @@ std::string key_label(int key) {
       {GLFW_KEY_LEFT_BRACKET, "["},
       {GLFW_KEY_RIGHT_BRACKET, "]"},
       {GLFW_KEY_F10, "F10"},
+      {GLFW_KEY_R, "R"},
   };
   const auto it = labels.find(key);
   return it == labels.end() ? "" : it->second;
