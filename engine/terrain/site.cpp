@@ -11,25 +11,13 @@
 
 #include "engine/common/string_printf.h"
 #include "engine/terrain/cell_geometry.h"
+#include "engine/terrain/segment_index.h"
 
 namespace nadir {
 namespace {
 
-using Point2 = std::array<double, 2>;
-
-struct Segment {
-  Point2 p, q;
-};
-
-// Squared distances throughout: one square root per cell at the end.
-double distance2_to_segment_m2(const Point2& x, const Segment& s) {
-  const double dx = s.q[0] - s.p[0], dy = s.q[1] - s.p[1];
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((x[0] - s.p[0]) * dx + (x[1] - s.p[1]) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double ex = x[0] - (s.p[0] + t * dx), ey = x[1] - (s.p[1] + t * dy);
-  return ex * ex + ey * ey;
-}
+using Point2 = GroundXY;
+using Segment = GroundSegment;
 
 Point2 ground_xy(const PlaneGrid& grid, const CellPlane& cell, double row_px, double col_px) {
   const auto g = terrain_detail::pixel_on_plane(grid, cell, row_px, col_px);
@@ -176,32 +164,153 @@ std::vector<int> candidate_cells(const SiteInputs& in, int region) {
   return cells;
 }
 
-// The distances of a region cell, without the ground under it.
-double distance_m(const Point2& x, const std::vector<Segment>& segments) {
-  double d2 = std::numeric_limits<double>::infinity();
-  for (const Segment& s : segments) d2 = std::min(d2, distance2_to_segment_m2(x, s));
-  return std::sqrt(d2);
+// Hazards of one band of cable heights, as points in an index. At one height
+// the tether's offset is one number, so the least (distance - offset) is the
+// least distance less it (subtracting a constant keeps the order); a band of
+// several heights visits every hazard an offset could bring nearer.
+struct HazardBand {
+  SegmentIndex points;  // zero-length segments, in the order of height_m
+  std::vector<double> height_m;
+  double low_m = 0, high_m = 0;
+  bool one_height = true;
+};
+
+// Real hazards come a cable at a time, all at its height: a band a cable.
+constexpr std::size_t kMaxBands = 4;
+
+bool lower(const GroundPoint& a, const GroundPoint& b) {  // heights, NaN last
+  return !std::isnan(a.height_m) && (std::isnan(b.height_m) || a.height_m < b.height_m);
 }
 
-SiteAssessment measure_room(const SiteInputs& in, const std::vector<Segment>& obstacles, int region,
-                            int idx) {
-  const CellPlane& cell = in.grid.cells[std::size_t(idx)];
+HazardBand make_band(const GroundPoint* first, const GroundPoint* last) {
+  HazardBand band;
+  std::vector<Segment> points;
+  for (const GroundPoint* h = first; h != last; ++h) {
+    points.push_back({{h->x_m, h->y_m}, {h->x_m, h->y_m}});
+    band.height_m.push_back(h->height_m);
+  }
+  band.points = SegmentIndex(std::move(points));
+  band.low_m = first->height_m;
+  band.high_m = (last - 1)->height_m;
+  band.one_height = std::isnan(band.low_m) || band.low_m == band.high_m;
+  return band;
+}
+
+// Runs of one height (NaN heights one run) merged into about kMaxBands bands.
+// Hazards off the map (a non-finite x or y) are left out: their distance is
+// never a number below infinity, which the minima ignore anyway.
+std::vector<HazardBand> hazard_bands(const std::vector<GroundPoint>& hazards) {
+  std::vector<GroundPoint> h;
+  for (const GroundPoint& p : hazards)
+    if (std::isfinite(p.x_m) && std::isfinite(p.y_m)) h.push_back(p);
+  std::sort(h.begin(), h.end(), lower);
+  std::size_t runs = h.empty() ? 0 : 1;
+  for (std::size_t i = 1; i < h.size(); ++i) runs += lower(h[i - 1], h[i]);
+  const std::size_t per_band = (h.size() + kMaxBands - 1) / kMaxBands;
+  std::vector<HazardBand> bands;
+  for (std::size_t begin = 0, end = 1; end <= h.size(); ++end) {
+    const bool run_ends = end == h.size() || lower(h[end - 1], h[end]);
+    const bool nan_next = end < h.size() && std::isnan(h[end].height_m);
+    if (!run_ends) continue;
+    if (end == h.size() || nan_next || runs <= kMaxBands || end - begin >= per_band) {
+      bands.push_back(make_band(h.data() + begin, h.data() + end));
+      begin = end;
+    }
+  }
+  return bands;
+}
+
+// What a cell's room is measured against.
+struct Surroundings {
+  SegmentIndex obstacles;  // region_obstacles
+  std::vector<HazardBand> hazards;
+  double sway = 0;  // tan(SiteParams::sway_deg)
+};
+
+Surroundings surroundings(const SiteInputs& in, int region) {
+  return {SegmentIndex(region_obstacles(in, region)), hazard_bands(in.hazards),
+          std::tan(in.params.sway_deg * M_PI / 180)};
+}
+
+// A cell's distances (SiteAssessment's), without the ground under it.
+struct Room {
+  double boundary_m = 0;
+  double hazard_m = std::numeric_limits<double>::infinity();
+  double tether_m = std::numeric_limits<double>::infinity();
+  double footprint_radius_m = 0;
+  double clearance_m() const { return boundary_m < hazard_m ? boundary_m : hazard_m; }
+};
+
+// At the cable's height the line may stand (uav height - cable height) x
+// tan(sway) off the vertical, towards the cable.
+double tether_offset_m(double uav_height_m, double cable_height_m, double sway) {
+  return std::max(0.0, uav_height_m - cable_height_m) * sway;
+}
+
+// The nearest obstacle and hazards of the cell measured last: a neighbour's
+// are near them, which makes them good hints for the next.
+struct Hints {
+  int obstacle = -1;
+  std::vector<int> band;
+};
+
+void measure_hazards(const HazardBand& band, const Point2& centre, double z_m, double sway,
+                     int& hint, Room& room) {
+  const auto distance_m = [&](int i) {
+    const Point2& h = band.points.segments()[std::size_t(i)].p;
+    return std::hypot(centre[0] - h[0], centre[1] - h[1]);
+  };
+  const SegmentIndex::Nearest nearest = band.points.least(centre, distance_m, hint);
+  hint = nearest.segment;
+  const double d_m = nearest.distance_m;
+  room.hazard_m = std::min(room.hazard_m, d_m);
+  if (band.one_height) {
+    room.tether_m = std::min(room.tether_m, d_m - tether_offset_m(z_m, band.low_m, sway));
+    return;
+  }
+  // Only a hazard within the nearest's distance and the offsets' spread can
+  // be nearer the swaying line; the margin covers hypot against the index's
+  // squared distances (a few ulps).
+  const double spread_m =
+      std::abs(tether_offset_m(z_m, band.low_m, sway) - tether_offset_m(z_m, band.high_m, sway));
+  double reach_m = (d_m + spread_m) * (1 + 1e-12) + 1e-150;
+  if (!std::isfinite(reach_m)) reach_m = std::numeric_limits<double>::infinity();
+  band.points.visit_within(centre, reach_m, [&](int i) {
+    room.tether_m = std::min(
+        room.tether_m, distance_m(i) - tether_offset_m(z_m, band.height_m[std::size_t(i)], sway));
+  });
+}
+
+Room measure_room(const SiteInputs& in, const Surroundings& around, const CellPlane& cell,
+                  Hints& hints) {
+  Room room;
+  const Point2 centre = cell_centre(in.grid, cell);
+  const SegmentIndex::Nearest obstacle = around.obstacles.nearest(centre, hints.obstacle);
+  hints.obstacle = obstacle.segment;
+  room.boundary_m = obstacle.distance_m;
+  hints.band.resize(around.hazards.size(), -1);
+  for (std::size_t b = 0; b < around.hazards.size(); ++b)
+    measure_hazards(around.hazards[b], centre, cell.centroid_z_m, around.sway, hints.band[b], room);
+  room.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
+  return room;
+}
+
+bool room_ok(const SiteParams& p, const Room& r) {
+  return !(p.require_room && r.boundary_m < r.footprint_radius_m) &&
+         !(r.hazard_m < p.cable_clearance_m) && !(r.tether_m < p.cable_clearance_m);
+}
+
+// The cell's assessment so far, a failure for each room rule it breaks.
+SiteAssessment assessment(const SiteInputs& in, const Room& room, int region,
+                          const CellPlane& cell) {
   SiteAssessment a;
   a.row = cell.row;
   a.col = cell.col;
   a.region = region;
-  const Point2 centre = cell_centre(in.grid, cell);
-  a.boundary_m = distance_m(centre, obstacles);
-  const double sway = std::tan(in.params.sway_deg * M_PI / 180);
-  for (const GroundPoint& h : in.hazards) {
-    const double d_m = std::hypot(centre[0] - h.x_m, centre[1] - h.y_m);
-    a.hazard_m = std::min(a.hazard_m, d_m);
-    // At the cable's height the line may stand (uav height - cable height) x
-    // tan(sway) off the vertical, towards the cable.
-    const double off_m = std::max(0.0, cell.centroid_z_m - h.height_m) * sway;
-    a.tether_m = std::min(a.tether_m, d_m - off_m);
-  }
-  a.footprint_radius_m = in.params.footprint_radius_m(cell.centroid_z_m);
+  a.boundary_m = room.boundary_m;
+  a.hazard_m = room.hazard_m;
+  a.tether_m = room.tether_m;
+  a.footprint_radius_m = room.footprint_radius_m;
   if (in.params.require_room && a.boundary_m < a.footprint_radius_m)
     a.failures.push_back(
         string_printf("the robot needs %.2f m all round, %.2f m to an edge or drop-off",
@@ -254,9 +363,24 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
                       a.ground.step_m, p.max_step_m));
 }
 
+// Whether the ground under the footprint is refused as too little seen
+// (judge_ground's first two rules) by the count of its points alone, without
+// the plane: with too few points, or too little coverage, it is so refused
+// whatever the fit (only the message may differ, when the fit fails).
+bool too_little_seen(const SiteInputs& in, const CellPointIndex& index, const SiteAssessment& a) {
+  const CellPlane& cell = in.grid.at(a.row, a.col);
+  const Point2 centre = cell_centre(in.grid, cell);
+  const SiteParams& p = in.params;
+  const int points = count_ground_disc_points(in.cloud, in.grid, index, centre[0], centre[1],
+                                              a.footprint_radius_m);
+  if (p.min_disc_points > 0 && points < p.min_disc_points) return true;
+  return !p.room_on_acceptable_cells &&
+         disc_coverage(in.grid, cell, a.footprint_radius_m, points) < p.min_disc_coverage;
+}
+
 struct Candidate {
-  SiteAssessment a;
-  double centre_px2 = 0;  // squared pixel distance to the image centre
+  int idx = 0;  // cell
+  Room room;
 };
 
 double centre_px2(const PlaneGrid& grid, const CellPlane& cell) {
@@ -270,17 +394,96 @@ std::string no_room_reason(const SiteInputs& in, const std::vector<Candidate>& a
   int roomy = 0, clear = 0;
   double most_room = 0;
   for (const Candidate& c : all) {
-    roomy += !in.params.require_room || c.a.boundary_m >= c.a.footprint_radius_m;
-    clear +=
-        c.a.hazard_m >= in.params.cable_clearance_m && c.a.tether_m >= in.params.cable_clearance_m;
-    most_room = std::max(most_room, c.a.boundary_m);
+    roomy += !in.params.require_room || c.room.boundary_m >= c.room.footprint_radius_m;
+    clear += c.room.hazard_m >= in.params.cable_clearance_m &&
+             c.room.tether_m >= in.params.cable_clearance_m;
+    most_room = std::max(most_room, c.room.boundary_m);
   }
   if (roomy == 0)
     return string_printf("no place has room for the robot (%.2f m all round; at most %.2f m)",
-                         all.front().a.footprint_radius_m, most_room);
+                         all.front().room.footprint_radius_m, most_room);
   return string_printf(
       "of %zu places, %d have room for the robot and %d are %.2f m from cables, none both",
       all.size(), roomy, clear, in.params.cable_clearance_m);
+}
+
+// A candidate with room, by clearance: a heap pops them most clearance
+// first, the earlier candidate first on equal clearance, which is the order
+// a stable sort gives, without sorting the many that are never judged.
+struct Ranked {
+  double clearance_m = 0;
+  int pos = 0;  // into the candidates
+};
+
+bool ranked_lower(const Ranked& x, const Ranked& y) {
+  return x.clearance_m < y.clearance_m || (x.clearance_m == y.clearance_m && x.pos > y.pos);
+}
+
+// The next group of clearances within kTieM of its first, nearest the image
+// centre (the least distorted view) first.
+std::vector<int> next_tie_group(const SiteInputs& in, const std::vector<Candidate>& all,
+                                std::vector<Ranked>& heap) {
+  constexpr double kTieM = 1e-6;
+  std::vector<int> group;
+  const double first_m = heap.front().clearance_m;
+  while (!heap.empty() && heap.front().clearance_m >= first_m - kTieM) {
+    std::pop_heap(heap.begin(), heap.end(), ranked_lower);
+    group.push_back(heap.back().pos);
+    heap.pop_back();
+  }
+  const auto px2 = [&](int pos) {
+    return centre_px2(in.grid, in.grid.cells[std::size_t(all[std::size_t(pos)].idx)]);
+  };
+  std::stable_sort(group.begin(), group.end(), [&](int x, int y) { return px2(x) < px2(y); });
+  return group;
+}
+
+// Judges the ground under the candidates with room, most clearance first,
+// until one is safe.
+SiteRecommendation judge_in_order(const SiteInputs& in, const std::vector<Candidate>& all,
+                                  std::vector<Ranked> heap) {
+  SiteRecommendation site;
+  const std::size_t places = heap.size();
+  std::make_heap(heap.begin(), heap.end(), ranked_lower);
+  const CellPointIndex index(in.cloud, in.grid, in.skip);
+  std::optional<SiteAssessment> best_refused;
+  int unseen = 0, tilted = 0, stepped = 0;  // why the ground was refused
+  while (!heap.empty()) {
+    for (int pos : next_tie_group(in, all, heap)) {
+      const Candidate& c = all[std::size_t(pos)];
+      const CellPlane& cell = in.grid.cells[std::size_t(c.idx)];
+      SiteAssessment a =
+          assessment(in, c.room, in.traversability.region_of_cell[std::size_t(c.idx)], cell);
+      // Past the first refusal (whose message the reason quotes) only the
+      // kind of refusal counts, and most are told by the points' count.
+      if (best_refused && too_little_seen(in, index, a)) {
+        ++unseen;
+        continue;
+      }
+      judge_ground(in, index, a);
+      if (a.safe()) {
+        site.found = true;
+        site.row = a.row;
+        site.col = a.col;
+        site.clearance_m = a.clearance_m();
+        return site;
+      }
+      if (!best_refused) best_refused = a;
+      const std::string& why = a.failures.front();
+      unseen += why.find("saw") != std::string::npos || why.find("points") != std::string::npos;
+      tilted += why.find("tilts") != std::string::npos;
+      stepped += why.find("off level") != std::string::npos;
+    }
+  }
+  site.reason =
+      string_printf(
+          "no safe place for the robot: of %zu %s, the ground under the footprint "
+          "was too little seen at %d, tilted at %d and not level at %d; with the "
+          "most clearance: ",
+          places, in.params.require_room ? "with room and clear of cables" : "clear of cables",
+          unseen, tilted, stepped) +
+      best_refused->failures.front();
+  return site;
 }
 
 }  // namespace
@@ -300,11 +503,13 @@ SiteAssessment assess_site(const SiteInputs& in, int row, int col) {
     a.failures.push_back("the cell is not traversable");
     return a;
   }
-  if (!in.grid.cells[std::size_t(idx)].valid) {
+  const CellPlane& cell = in.grid.cells[std::size_t(idx)];
+  if (!cell.valid) {
     a.failures.push_back("stereo saw too little of the cell for a ground plane");
     return a;
   }
-  a = measure_room(in, region_obstacles(in, region), region, idx);
+  Hints hints;
+  a = assessment(in, measure_room(in, surroundings(in, region), cell, hints), region, cell);
   judge_ground(in, CellPointIndex(in.cloud, in.grid, in.skip), a);
   return a;
 }
@@ -332,61 +537,20 @@ SiteRecommendation recommend_site(const SiteInputs& in) {
     site.reason = "no traversable region: no cell is valid and acceptable";
     return site;
   }
-  const std::vector<Segment> obstacles = region_obstacles(in, region);
-  std::vector<Candidate> all, roomy;
+  const Surroundings around = surroundings(in, region);
+  std::vector<Candidate> all;
+  std::vector<Ranked> roomy;
+  Hints hints;
   for (int idx : candidate_cells(in, region)) {
-    Candidate c{measure_room(in, obstacles, t.region_of_cell[std::size_t(idx)], idx),
-                centre_px2(in.grid, in.grid.cells[std::size_t(idx)])};
-    (c.a.safe() ? roomy : all).push_back(c);
+    const Candidate c{idx, measure_room(in, around, in.grid.cells[std::size_t(idx)], hints)};
+    if (room_ok(in.params, c.room)) roomy.push_back({c.room.clearance_m(), int(all.size())});
+    all.push_back(c);
   }
   if (roomy.empty()) {
     site.reason = no_room_reason(in, all);
     return site;
   }
-  // Most clearance first; clearances within a micrometre are ties, and the
-  // cell nearer the image centre (the least distorted view) goes first.
-  std::stable_sort(roomy.begin(), roomy.end(), [](const Candidate& x, const Candidate& y) {
-    return x.a.clearance_m() > y.a.clearance_m();
-  });
-  constexpr double kTieM = 1e-6;
-  const CellPointIndex index(in.cloud, in.grid, in.skip);
-  std::optional<SiteAssessment> best_refused;
-  int unseen = 0, tilted = 0, stepped = 0;  // why the ground was refused
-  for (std::size_t first = 0; first < roomy.size();) {
-    std::size_t last = first + 1;
-    while (last < roomy.size() &&
-           roomy[last].a.clearance_m() >= roomy[first].a.clearance_m() - kTieM)
-      ++last;
-    std::stable_sort(
-        roomy.begin() + std::ptrdiff_t(first), roomy.begin() + std::ptrdiff_t(last),
-        [](const Candidate& x, const Candidate& y) { return x.centre_px2 < y.centre_px2; });
-    for (std::size_t k = first; k < last; ++k) {
-      SiteAssessment& a = roomy[k].a;
-      judge_ground(in, index, a);
-      if (a.safe()) {
-        site.found = true;
-        site.row = a.row;
-        site.col = a.col;
-        site.clearance_m = a.clearance_m();
-        return site;
-      }
-      if (!best_refused) best_refused = a;
-      const std::string& why = a.failures.front();
-      unseen += why.find("saw") != std::string::npos || why.find("points") != std::string::npos;
-      tilted += why.find("tilts") != std::string::npos;
-      stepped += why.find("off level") != std::string::npos;
-    }
-    first = last;
-  }
-  site.reason = string_printf(
-                    "no safe place for the robot: of %zu %s, the ground under the footprint "
-                    "was too little seen at %d, tilted at %d and not level at %d; with the "
-                    "most clearance: ",
-                    roomy.size(),
-                    in.params.require_room ? "with room and clear of cables" : "clear of cables",
-                    unseen, tilted, stepped) +
-                best_refused->failures.front();
-  return site;
+  return judge_in_order(in, all, std::move(roomy));
 }
 
 }  // namespace nadir

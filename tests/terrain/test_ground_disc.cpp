@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "engine/terrain/ground_disc.h"
 #include "tests/support/synthetic_cloud.h"
+#include "tests/terrain/brute_force_site.h"
 
 namespace nadir {
 namespace {
@@ -70,6 +72,34 @@ TEST(GroundDisc, NoPointsNoFit) {
   const GroundDiscFit f = fit_ground_disc(empty, grid, CellPointIndex(empty, grid), 0, 0, 1, 0.05);
   EXPECT_FALSE(f.fitted);
   EXPECT_EQ(f.points, 0);
+}
+
+// The disc's cells found a grid row at a time are the ones testing every
+// cell's box finds, in the same order: the same fit to the bit; and the
+// count alone is its count. Discs anywhere, partly or wholly off the image.
+TEST(GroundDisc, SameFitAsTestingEveryCell) {
+  testing::SyntheticScene scene;
+  scene.ground_height_m = testing::platform(-0.3, -0.2, 0.2, 0.25, 0.12);
+  scene.z_noise_m = 0.002;
+  const PointCloud cloud = testing::make_synthetic_cloud(scene);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-0.9, 0.9), y(-0.7, 0.7), r(0.0, 0.5);
+  for (int cells : {30, 240}) {
+    TerrainParams p;
+    p.grid_rows = p.grid_cols = cells;
+    const PlaneGrid grid = fit_plane_grid(cloud, p);
+    const CellPointIndex index(cloud, grid);
+    for (int k = 0; k < 25; ++k) {
+      const double cx = x(rng), cy = y(rng), radius = k == 0 ? 0.0 : r(rng);
+      const GroundDiscFit f = fit_ground_disc(cloud, grid, index, cx, cy, radius, 0.05);
+      const GroundDiscFit b = brute_force::fit_ground_disc(cloud, grid, cx, cy, radius, 0.05);
+      ASSERT_EQ(f.points, b.points) << cells << " cells, disc " << k;
+      EXPECT_EQ(f.fitted, b.fitted);
+      EXPECT_EQ(f.tilt_deg, b.tilt_deg);
+      EXPECT_EQ(f.step_m, b.step_m);
+      EXPECT_EQ(count_ground_disc_points(cloud, grid, index, cx, cy, radius), b.points);
+    }
+  }
 }
 
 }  // namespace
