@@ -9,8 +9,9 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE NADIR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
-# The thesis' analysis loops, the baseline of bench_analysis.
-target_sources(bench_analysis PRIVATE thesis_analysis.cpp)
+# The thesis' analysis loops, the baseline of bench_analysis; and the site
+# choice before its segment index, which test_terrain also compares with.
+target_sources(bench_analysis PRIVATE thesis_analysis.cpp ../terrain/brute_force_site.cpp)
 # The cold benchmarks run the real binary in fresh processes.
 foreach(b bench_analysis bench_cloud_io)
   add_dependencies(${b} nadir-cli)

@@ -17,15 +17,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/analysis/cable_ground.h"
 #include "engine/analysis/site_analysis.h"
 #include "engine/cloud/cloud_file.h"
 #include "engine/common/stopwatch.h"
 #include "tests/bench/thesis_analysis.h"
 #include "tests/support/synthetic_cloud.h"
+#include "tests/terrain/brute_force_site.h"
 
 namespace {
 
@@ -139,6 +142,65 @@ void BM_Warm_Site(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+
+// --- Site choice at finer grids, against the loops it replaced. -------------
+// The analysis of the dense cloud at grid x grid cells, once; then
+// recommend_site alone on it, with the hazards (and the cables' points left
+// out of the discs) as the pipeline passes them. Two rules: the default
+// (this scene has no safe site, so every cell with room is judged) and no
+// cell clear of the cables (cable_clearance_m 100 m: every cell measured,
+// none judged, the distances alone). The baseline is the site choice before
+// the segment index (tests/terrain/brute_force_site.*), same inputs.
+struct SiteCase {
+  AnalysisWorkspace ws;
+  SiteAnalysis analysis;
+  std::vector<GroundPoint> hazards;
+  SiteParams params;
+};
+
+const SiteCase& site_case(int grid) {
+  static std::map<int, std::unique_ptr<SiteCase>> cases;
+  std::unique_ptr<SiteCase>& c = cases[grid];
+  if (!c) {
+    c = std::make_unique<SiteCase>();
+    AnalysisParams params;
+    params.terrain.grid_rows = params.terrain.grid_cols = grid;
+    c->analysis = analyze_cloud(dense_cloud(), params, &c->ws);
+    c->hazards = cable_hazards(c->analysis.cable_grounds);
+    c->params = params.site;
+  }
+  return *c;
+}
+
+std::string site_name(int grid, bool measured_only, bool brute) {
+  return std::string(brute ? "brute" : "nadir") + (measured_only ? "_measured_" : "_default_") +
+         std::to_string(grid);
+}
+
+void BM_Site(benchmark::State& state) {
+  const int grid = int(state.range(0));
+  const bool measured_only = state.range(1) != 0, brute = state.range(2) != 0;
+  const SiteCase& c = site_case(grid);
+  SiteParams params = c.params;
+  if (measured_only) params.cable_clearance_m = 100;
+  const SiteAnalysis& a = c.analysis;
+  const SiteInputs in{a.grid,        a.traversability,
+                      dense_cloud(), c.hazards,
+                      params,        a.cable_points > 0 ? &c.ws.cable_points : nullptr};
+  measure(state, site_name(grid, measured_only, brute), [&] {
+    benchmark::DoNotOptimize(brute ? brute_force::recommend_site(in) : recommend_site(in));
+  });
+}
+BENCHMARK(BM_Site)
+    ->ArgNames({"grid", "measured_only", "brute"})
+    ->ArgsProduct({{30, 60, 120, 240}, {0, 1}, {0}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+BENCHMARK(BM_Site)
+    ->ArgNames({"grid", "measured_only", "brute"})
+    ->ArgsProduct({{30, 60, 120, 240}, {0, 1}, {1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // --- The memory floor: one read of the cloud's points. ----------------------
 // Every stage that visits the points pays at least this (7.4 MB at 24 bytes a
@@ -296,6 +358,29 @@ void print_summary(const ColdFigures& cold) {
   std::printf("targets: warm <= 2 ms, cold nadir-cli total <= 5 ms, >= 100x the thesis\n");
 }
 
+void print_site_summary() {
+  auto& m = medians();
+  if (!m.count(site_name(30, false, false))) return;
+  std::printf("\nsite choice on the dense 640x480 cloud, CPU ms a call (medians, same run)\n");
+  std::printf("%-8s %12s %12s %10s %12s %12s %10s\n", "grid", "default", "loops", "x faster",
+              "measured", "loops", "x faster");
+  for (int grid : {30, 60, 120, 240}) {
+    const double d = m[site_name(grid, false, false)], db = m[site_name(grid, false, true)];
+    const double mo = m[site_name(grid, true, false)], mb = m[site_name(grid, true, true)];
+    std::printf("%4dx%-3d %12.3f %12.1f %10.1f %12.3f %12.1f %10.1f\n", grid, grid, d, db,
+                ratio(db, d), mo, mb, ratio(mb, mo));
+  }
+  // Per cell, 240 x 240 against 30 x 30: 1 when the time is linear in the grid.
+  const auto per_cell = [&](bool measured_only, bool brute) {
+    const double at30 = m[site_name(30, measured_only, brute)] / (30 * 30);
+    return at30 > 0 ? m[site_name(240, measured_only, brute)] / (240 * 240) / at30 : 0.0;
+  };
+  std::printf("per cell, 240x240 / 30x30: default %.2f (loops %.2f), measured %.2f (loops %.2f)\n",
+              per_cell(false, false), per_cell(false, true), per_cell(true, false),
+              per_cell(true, true));
+  std::printf("target: site choice <= 2 ms at 240x240\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -306,8 +391,13 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
-  const ColdFigures cold = measure_cold(std::filesystem::canonical("/proc/self/exe").string());
-  print_summary(cold);
+  // The whole analysis' summary and its cold runs when its benchmarks ran
+  // (not under --benchmark_filter=Site, say).
+  if (medians().count("warm_whole")) {
+    const ColdFigures cold = measure_cold(std::filesystem::canonical("/proc/self/exe").string());
+    print_summary(cold);
+  }
+  print_site_summary();
   benchmark::Shutdown();
   return 0;
 }
