@@ -101,6 +101,12 @@ struct SiteRow {
   bool touched_down = false;
   Eigen::Vector3d touchdown_m = Eigen::Vector3d::Constant(kNaN);
   double tilt_deg = kNaN;
+  // Horizontal, from the chosen site's centre: the touch-down scatter.
+  double touchdown_offset_m = kNaN;
+  // What the tool allows for it: hover height above the site x tan(sway_deg).
+  double scatter_allowance_m = kNaN;
+  // The truth rule at the touch-down point instead of the site centre.
+  SiteTruth touchdown_truth{kNaN, kNaN, kNaN, false};
   bool under_cable = false;
   SafeCentres centres;
   CellConfusion cells;
@@ -198,6 +204,20 @@ void judge_site(const MissionModel& m, const sim::World& world, const SiteTruthR
     r->tool_cable_m = nearest_cable_m(m, r->row, r->col);
 }
 
+// Where the robot touched down against the chosen site: its horizontal offset
+// from the centre, the tool's allowance for it there, and the truth at it.
+void judge_touchdown(const sim::World& world, const SiteTruthRule& rule, const SiteParams& site,
+                     const Eigen::Vector3d& at_m, double tilt_deg, SiteRow* r) {
+  r->touched_down = true;
+  r->touchdown_m = at_m;
+  r->tilt_deg = tilt_deg;
+  r->touchdown_truth = site_truth(world, at_m.x(), at_m.y(), rule);
+  if (!r->chosen) return;
+  r->touchdown_offset_m = std::hypot(at_m.x() - r->x_m, at_m.y() - r->y_m);
+  const double height_m = world.uav.spec().altitude_m - world.terrain->height_m(r->x_m, r->y_m);
+  r->scatter_allowance_m = std::max(0.0, height_m) * std::tan(site.sway_deg * M_PI / 180);
+}
+
 // Flies one seed's mission to touch-down, a refusal or 600 s.
 Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams& params,
                            std::uint64_t seed) {
@@ -226,11 +246,8 @@ Expected<SiteRow> run_seed(const SitesExperimentOptions& o, const AnalysisParams
   r.outcome = outcome_of(m);
   judge_site(m, *world, rule, &r);
   if (m.state == MissionState::Track)
-    if (const auto touchdown = (*sim)->touchdown_truth()) {
-      r.touched_down = true;
-      r.touchdown_m = touchdown->base_center_m;
-      r.tilt_deg = touchdown->tilt_deg;
-    }
+    if (const auto touchdown = (*sim)->touchdown_truth())
+      judge_touchdown(*world, rule, params.site, touchdown->base_center_m, touchdown->tilt_deg, &r);
   if (const CaptureOutcome* c2 = m.capture(2)) {
     r.centres = safe_centres(*world, rule, *c2);
     r.cells = cell_confusion(*world, rule, *c2);
@@ -274,20 +291,23 @@ std::string refusal_text(const SiteRow& r) {
 void print_header() {
   std::printf(
       "seed  outcome       site_x_m  site_y_m  safe  slope_deg  step_m  cable_m  tool_m  "
-      "error_m  tilt_deg  under_cable  flat_rej%%  no_pts%%  unsafe_acc  refusal\n");
+      "error_m  tilt_deg  td_off_m  td_safe  under_cable  flat_rej%%  no_pts%%  unsafe_acc  "
+      "refusal\n");
 }
 
 void print_row(const SiteRow& r) {
   const bool c = r.chosen;
   std::printf(
-      "%4llu  %-12s  %8s  %8s  %-4s  %9s  %6s  %7s  %6s  %7s  %8s  %-11s  %9.1f  %7.1f  %10d  "
-      "%s\n",
+      "%4llu  %-12s  %8s  %8s  %-4s  %9s  %6s  %7s  %6s  %7s  %8s  %8s  %-7s  %-11s  %9.1f  %7.1f  "
+      "%10d  %s\n",
       (unsigned long long)r.seed, r.outcome.c_str(), num(r.x_m).c_str(), num(r.y_m).c_str(),
       c ? (r.truth.safe ? "yes" : "no") : "-", num(r.truth.slope_deg, "%.1f").c_str(),
       num(r.truth.step_m).c_str(),
       c && std::isinf(r.truth.cable_distance_m) ? "none" : num(r.truth.cable_distance_m).c_str(),
       c && std::isinf(r.tool_cable_m) ? "none" : num(r.tool_cable_m).c_str(),
       num(r.error_m(), "%+.3f").c_str(), num(r.tilt_deg, "%.1f").c_str(),
+      num(r.touchdown_offset_m).c_str(),
+      r.touched_down ? (r.touchdown_truth.safe ? "yes" : "no") : "-",
       c ? (r.under_cable ? "yes" : "no") : "-", r.flat_cells.flat_rejected_percent(),
       r.flat_cells.without_points_percent(), r.flat_cells.unsafe_accepted, refusal_text(r).c_str());
 }
@@ -303,6 +323,9 @@ struct Totals {
   double max_error_m = kNaN;     // the most positive error
   double largest_over_m = kNaN;  // max_error_m when positive (an over-estimate)
   int over_estimates = 0;
+  std::vector<double> touchdown_offsets_m, scatter_allowances_m;
+  int touchdowns = 0, touchdowns_safe = 0;  // judged at the touch-down point
+  int over_allowance = 0;                   // offset beyond the tool's allowance
   CellConfusion cells;
   CellConfusionTotals flat_cells, map_cells;
 };
@@ -321,6 +344,16 @@ void add_cable_error(const SiteRow& r, Totals* t) {
   if (!r.chosen || !std::isfinite(r.truth.cable_distance_m)) return;
   if (std::isinf(r.tool_cable_m)) ++t->tool_saw_no_cable;
   if (std::isfinite(r.tool_cable_m)) t->errors_m.push_back(r.error_m());
+}
+
+void add_touchdown(const SiteRow& r, Totals* t) {
+  if (!r.touched_down) return;
+  ++t->touchdowns;
+  t->touchdowns_safe += r.touchdown_truth.safe;
+  if (!std::isfinite(r.touchdown_offset_m)) return;
+  t->touchdown_offsets_m.push_back(r.touchdown_offset_m);
+  t->scatter_allowances_m.push_back(r.scatter_allowance_m);
+  t->over_allowance += r.touchdown_offset_m > r.scatter_allowance_m;
 }
 
 // Median of the signed errors, 95th percentile of |error| (nearest rank),
@@ -348,6 +381,7 @@ Totals totals_of(const std::vector<SiteRow>& rows) {
     t.tilted += r.touched_down && r.tilt_deg > kTiltLimitDeg;
     add_refusal(r, &t);
     add_cable_error(r, &t);
+    add_touchdown(r, &t);
     t.cells.add(r.cells);
     t.flat_cells.add(r.flat_cells);
     t.map_cells.add(r.map_cells);
@@ -367,6 +401,19 @@ void print_cable_error(const Totals& t) {
   else
     std::printf("no over-estimate (largest error %s m)", num(t.max_error_m, "%+.3f").c_str());
   std::printf("; tool saw no cable at %d sites with one\n", t.tool_saw_no_cable);
+}
+
+void print_touchdowns(const Totals& t, double sway_deg) {
+  const std::vector<double>& o = t.touchdown_offsets_m;
+  std::printf(
+      "touch-down offset from the site centre over %zu touch-downs: median %s m, 95th percentile "
+      "%s m, largest %s m; the tool's allowance (hover height above the site x tan %.1f deg) "
+      "%s m (median): %d beyond it\n",
+      o.size(), num(percentile(o, 0.5)).c_str(), num(percentile(o, 0.95)).c_str(),
+      num(percentile(o, 1.0)).c_str(), sway_deg,
+      num(percentile(t.scatter_allowances_m, 0.5)).c_str(), t.over_allowance);
+  std::printf("touch-downs truly safe at the touch-down point: %d of %d\n", t.touchdowns_safe,
+              t.touchdowns);
 }
 
 void print_confusion(const CellConfusion& c) {
@@ -419,13 +466,14 @@ void print_flat_cells(const CellConfusionTotals& f, bool list_unsafe,
         u.slope_deg);
 }
 
-void print_totals(const Totals& t, const SiteTruthRule& rule, bool list_unsafe) {
+void print_totals(const Totals& t, const SiteTruthRule& rule, double sway_deg, bool list_unsafe) {
   std::printf("\nmissions: %d\nsites chosen: %d\n", t.missions, t.chosen);
   std::printf("truly safe sites: %d of %d chosen (%.1f%%)\n", t.safe, t.chosen,
               t.chosen ? 100.0 * t.safe / t.chosen : 0.0);
   std::printf("sites under a cable (true distance < %.2f m): %d\n", rule.disc_radius_m,
               t.under_cable);
   std::printf("touchdowns tilted over %.0f deg: %d\n", kTiltLimitDeg, t.tilted);
+  print_touchdowns(t, sway_deg);
   std::printf(
       "refusals (no_safe_site): %d: correct %d, false %d in view (%d in the analysed part)\n",
       t.refusals, t.correct_refusals, t.false_in_view, t.false_analysed);
@@ -477,8 +525,11 @@ nlohmann::json row_json(const SiteRow& r) {
             {"world_m", {r.x_m, r.y_m}}};
   if (r.touched_down)
     touchdown = {{"touchdown_m", {r.touchdown_m.x(), r.touchdown_m.y(), r.touchdown_m.z()}},
-                 {"tilt_deg", r.tilt_deg}};
+                 {"tilt_deg", r.tilt_deg},
+                 {"touchdown_offset_m", finite_or_null(r.touchdown_offset_m)}};
   if (r.refused()) refusal = refusal_text(r);
+  const nlohmann::json touchdown_safe =
+      r.touched_down ? nlohmann::json(r.touchdown_truth.safe) : nullptr;
   return {{"seed", r.seed},
           {"outcome", r.outcome},
           {"site", site},
@@ -490,6 +541,12 @@ nlohmann::json row_json(const SiteRow& r) {
           {"cable_distance_error_m", finite_or_null(r.error_m())},
           {"sim_truth", touchdown},
           {"tilt_deg", finite_or_null(r.tilt_deg)},
+          {"touchdown_offset_m", finite_or_null(r.touchdown_offset_m)},
+          {"scatter_allowance_m", finite_or_null(r.scatter_allowance_m)},
+          {"touchdown_truly_safe", touchdown_safe},
+          {"touchdown_slope_deg", finite_or_null(r.touchdown_truth.slope_deg)},
+          {"touchdown_step_m", finite_or_null(r.touchdown_truth.step_m)},
+          {"touchdown_cable_distance_m", finite_or_null(r.touchdown_truth.cable_distance_m)},
           {"under_cable", r.chosen ? nlohmann::json(r.under_cable) : nullptr},
           {"refusal", refusal},
           {"candidate_centres_in_view", r.centres.in_view},
@@ -509,6 +566,13 @@ nlohmann::json totals_json(const Totals& t) {
           {"truly_safe_percent", t.chosen ? 100.0 * t.safe / t.chosen : 0.0},
           {"sites_under_cable", t.under_cable},
           {"touchdowns_tilted_over_10_deg", t.tilted},
+          {"touchdowns", t.touchdowns},
+          {"touchdowns_truly_safe", t.touchdowns_safe},
+          {"touchdown_offset_median_m", finite_or_null(percentile(t.touchdown_offsets_m, 0.5))},
+          {"touchdown_offset_p95_m", finite_or_null(percentile(t.touchdown_offsets_m, 0.95))},
+          {"touchdown_offset_max_m", finite_or_null(percentile(t.touchdown_offsets_m, 1.0))},
+          {"scatter_allowance_median_m", finite_or_null(percentile(t.scatter_allowances_m, 0.5))},
+          {"touchdowns_beyond_allowance", t.over_allowance},
           {"refusals", t.refusals},
           {"correct_refusals", t.correct_refusals},
           {"false_refusals_in_view", t.false_in_view},
@@ -560,7 +624,7 @@ int run_sites_experiment(const SitesExperimentOptions& o) {
     rows.push_back(std::move(r).value());
   }
   const Totals t = totals_of(rows);
-  print_totals(t, rule, o.list_unsafe);
+  print_totals(t, rule, params.site.sway_deg, o.list_unsafe);
   if (o.json_out.empty()) return kExitOk;
   nlohmann::json missions = nlohmann::json::array();
   for (const SiteRow& r : rows) missions.push_back(row_json(r));

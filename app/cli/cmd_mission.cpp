@@ -211,13 +211,26 @@ int drive_mission(Mission& mission, SimDevices& sim, ManualClock& clock, SqliteM
   return finish_mission(mission, store, o, archive, truth);
 }
 
+// The touch-down's horizontal offset from the chosen site's world centre
+// (null without a site): the scatter the site choice allows for.
+nlohmann::json with_touchdown_offset(nlohmann::json truth, const nlohmann::json& site) {
+  truth["touchdown_offset_m"] = nullptr;
+  if (site.is_object() && site.contains("world_m") && truth.contains("touchdown_m")) {
+    const nlohmann::json &at = truth["touchdown_m"], &centre = site["world_m"];
+    truth["touchdown_offset_m"] = std::hypot(at[0].get<double>() - centre[0].get<double>(),
+                                             at[1].get<double>() - centre[1].get<double>());
+  }
+  return truth;
+}
+
 // The summary, and the exit code: 1 unless the mission completed and every
 // record of it is in the archive. A write failure is the last line.
 int finish_mission(Mission& mission, SqliteMissionStore& store, const MissionOptions& o,
                    const std::string& archive, const nlohmann::json& sim_truth) {
   const Status flushed = store.flush_for(store.last_error().empty() ? 30.0 : 2.0);
   nlohmann::json summary = summary_json(mission, archive);
-  if (!sim_truth.is_null()) summary["sim_truth"] = sim_truth;
+  if (!sim_truth.is_null())
+    summary["sim_truth"] = with_touchdown_offset(sim_truth, summary["site"]);
   if (!flushed) {
     summary["outcome"] = "interrupted";
     summary["archive_error"] = flushed.error().message;

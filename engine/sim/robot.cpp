@@ -62,15 +62,23 @@ Expected<Robot> Robot::create(const RobotSpec& spec) {
   return r;
 }
 
-void Robot::hang(const UavPose& uav, double tether_m) {
+void Robot::hang(const UavPose& uav, double tether_m, const Eigen::Vector2d& swing_deg) {
   state_ = RobotState::kHanging;
   pose_.heading_deg = uav.yaw_deg;
+  // The line from the robot's top up to the UAV, swung by the angle's
+  // magnitude towards its azimuth.
+  const double swing_rad = swing_deg.norm() * M_PI / 180;
+  const double azimuth_rad = std::atan2(swing_deg.y(), swing_deg.x());
+  const Eigen::Vector3d up(-std::sin(swing_rad) * std::cos(azimuth_rad),
+                           -std::sin(swing_rad) * std::sin(azimuth_rad), std::cos(swing_rad));
+  // The nose's bearing, made square to the tilted up axis.
   const Eigen::Vector3d fwd = bearing_direction(uav.yaw_deg);
-  pose_.world_from_robot.col(0) = fwd;
-  pose_.world_from_robot.col(2) = Eigen::Vector3d::UnitZ();
-  pose_.world_from_robot.col(1) = Eigen::Vector3d::UnitZ().cross(fwd);
-  pose_.base_center_m = uav.position_m - Eigen::Vector3d(0, 0, tether_m + spec_.size_m.z());
-  pose_.tilt_deg = 0;
+  const Eigen::Vector3d x_axis = (fwd - fwd.dot(up) * up).normalized();
+  pose_.world_from_robot.col(0) = x_axis;
+  pose_.world_from_robot.col(1) = up.cross(x_axis);
+  pose_.world_from_robot.col(2) = up;
+  pose_.base_center_m = uav.position_m - up * (tether_m + spec_.size_m.z());
+  pose_.tilt_deg = swing_rad * 180 / M_PI;
   x_m_ = pose_.base_center_m.x();
   y_m_ = pose_.base_center_m.y();
 }

@@ -43,8 +43,11 @@ class Robot {
   static Expected<Robot> create(const RobotSpec& spec);
 
   void stow() { state_ = RobotState::kStowed; }
-  // Top centre hangs tether_m below the UAV position, level, facing its nose.
-  void hang(const UavPose& uav, double tether_m);
+  // Top centre hangs tether_m from the UAV position along a line swung
+  // swing_deg (east, north components) off the vertical, the robot's up axis
+  // along the line, facing the UAV's nose; level and plumb below it at zero.
+  void hang(const UavPose& uav, double tether_m,
+            const Eigen::Vector2d& swing_deg = Eigen::Vector2d::Zero());
   // Sets the robot down at (x, y, heading) on the terrain: its wheels (the
   // footprint's corners) follow the ground; it is lifted where the ground
   // under its belly would pierce it.

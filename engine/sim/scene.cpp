@@ -155,6 +155,8 @@ void parse_uav(Obj& o, UavSpec& u) {
   o.positive("vibration_frequency_hz", u.vibration_frequency_hz);
   o.non_negative("tether_m", u.tether_m);
   o.positive("winch_speed_m_s", u.winch_speed_m_s);
+  o.boolean("swing_enabled", u.swing_enabled);
+  o.non_negative("swing_amplitude_deg", u.swing_amplitude_deg);
 }
 
 void parse_terrain(Obj& t, TerrainSpec& ts) {
@@ -420,7 +422,9 @@ json scene_to_json(const SceneSpec& s) {
               {"vibration_amplitude_deg", u.vibration_amplitude_deg},
               {"vibration_frequency_hz", u.vibration_frequency_hz},
               {"tether_m", u.tether_m},
-              {"winch_speed_m_s", u.winch_speed_m_s}};
+              {"winch_speed_m_s", u.winch_speed_m_s},
+              {"swing_enabled", u.swing_enabled},
+              {"swing_amplitude_deg", u.swing_amplitude_deg}};
   j["stereo"] = {{"width_px", s.stereo.width_px},
                  {"height_px", s.stereo.height_px},
                  {"hfov_deg", s.stereo.hfov_deg},

@@ -24,6 +24,14 @@ struct UavSpec {
   double vibration_frequency_hz = 35;
   double tether_m = 0.0;  // paid-out tether below the UAV
   double winch_speed_m_s = 0.25;
+  // The hanging robot swings on the tether (engine/sim/swing.h), so it
+  // touches down off the point under the winch. 1 deg, the vehicle's own
+  // sway: a hovering multirotor tilting by it accelerates the line's top by
+  // g tan(1 deg), and the load swings by about as much; at the 2.5 m hover
+  // that is at most (2.3 m of line and robot) x sin(1 deg) = 4 cm, the
+  // scatter the site choice allows for (SiteParams::sway_deg).
+  bool swing_enabled = true;
+  double swing_amplitude_deg = 1.0;
 };
 
 class Uav {

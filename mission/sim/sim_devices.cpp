@@ -4,6 +4,7 @@
 // a local copy of the scene, posed from a vehicle link.
 #include "mission/sim/sim_devices.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -71,9 +72,7 @@ class InProcessDevices : public SimDevices {
       const double north = point.robot_position_known ? point.robot_north_m : p.north_m;
       w.robot.place(w.terrain, east, north, point.robot_heading_deg);
     } else if (point.robot == RobotPlace::Hanging) {
-      sim::UavPose level = w.uav.pose();
-      level.roll_deg = level.pitch_deg = 0;
-      w.robot.hang(level, p.tether_m);
+      w.hang_robot(p.tether_m);
     } else {
       w.robot.stow();
     }
@@ -90,6 +89,18 @@ class InProcessDevices : public SimDevices {
   std::unique_ptr<StereoSource> stereo_;
   std::unique_ptr<TrackSource> tracker_;
 };
+
+// The swing of a hanging robot the simulated vehicle reports at (east, north):
+// its offset from under the UAV over the line and robot (east, north; deg).
+Eigen::Vector2d reported_swing_deg(const CameraView& v, const mavlink::SimRobotReport& robot,
+                                   double tether_m) {
+  const Eigen::Vector2d offset_m(robot.east_m - v.uav.position_m.x(),
+                                 robot.north_m - v.uav.position_m.y());
+  const double hanging_m = tether_m + v.world.robot.spec().size_m.z();
+  if (!(hanging_m > 0) || offset_m.norm() < 1e-9) return Eigen::Vector2d::Zero();
+  const double swing_deg = std::asin(std::min(1.0, offset_m.norm() / hanging_m)) * 180 / M_PI;
+  return offset_m.normalized() * swing_deg;
+}
 
 // The scene as the link says it is now: the UAV where the vehicle reports
 // itself, the robot where the simulated vehicle reports it.
@@ -114,8 +125,8 @@ Expected<CameraView> view_from_link(const sim::World& scene, const RemoteSimVehi
     v.world.robot.stow();
   } else if (robot->state == 1) {
     sim::UavPose level = v.uav;
-    level.roll_deg = level.pitch_deg = 0;  // the tether hangs plumb
-    v.world.robot.hang(level, s.pose.tether_m);
+    level.roll_deg = level.pitch_deg = 0;  // the line hangs from a gimbal-free winch
+    v.world.robot.hang(level, s.pose.tether_m, reported_swing_deg(v, *robot, s.pose.tether_m));
   } else {
     v.world.robot.place(v.world.terrain, robot->east_m, robot->north_m, robot->heading_deg);
   }

@@ -68,7 +68,7 @@ void SimVehicle::command_lower(bool lower) {
   std::lock_guard lock(shared_.mutex);
   sim::World& w = shared_.world;
   const bool start = lower && w.robot.state() != sim::RobotState::kOnGround;
-  if (start && w.robot.state() == sim::RobotState::kStowed) w.robot.hang(w.uav.pose(), 0.0);
+  if (start && w.robot.state() == sim::RobotState::kStowed) w.hang_robot(0.0);
   winch_ = start ? Winch::UntilTouchDown : Winch::Hold;
   w.uav.command_tether(start ? w.uav.pose().position_m.z() + 1.0 : w.uav.tether_m());
   record(start ? VehicleCommand::WinchLower : VehicleCommand::WinchStop,
@@ -107,7 +107,7 @@ void SimVehicle::winch_release(double length_m) {
   std::lock_guard lock(shared_.mutex);
   sim::World& w = shared_.world;
   if (length_m > 0 && w.robot.state() == sim::RobotState::kOnGround) return;  // slack: no-op
-  if (length_m > 0 && w.robot.state() == sim::RobotState::kStowed) w.robot.hang(w.uav.pose(), 0.0);
+  if (length_m > 0 && w.robot.state() == sim::RobotState::kStowed) w.hang_robot(0.0);
   winch_ = length_m < 0 ? Winch::Retract : Winch::Length;
   w.uav.command_tether(std::max(0.0, w.uav.tether_m() + length_m));
 }
@@ -115,7 +115,7 @@ void SimVehicle::winch_release(double length_m) {
 void SimVehicle::winch_rate(double rate_m_s) {
   std::lock_guard lock(shared_.mutex);
   sim::World& w = shared_.world;
-  if (rate_m_s > 0 && w.robot.state() == sim::RobotState::kStowed) w.robot.hang(w.uav.pose(), 0.0);
+  if (rate_m_s > 0 && w.robot.state() == sim::RobotState::kStowed) w.hang_robot(0.0);
   winch_ = rate_m_s == 0 ? Winch::Hold : Winch::Rate;
   winch_rate_m_s_ = rate_m_s;
   w.uav.command_tether(w.uav.tether_m());
@@ -175,14 +175,13 @@ void SimVehicle::touch_down_if_landed(sim::World& w) {
 }
 
 // Reeling in: once the line is shorter than the way to the robot's top, it
-// lifts the robot off the ground (and it swings in below the UAV at once:
-// the simulator does not model the swing).
+// lifts the robot off the ground (and it jumps to the swing's angle at once:
+// the pendulum's phase runs on while the robot sits, and the jerk of the
+// lift-off is not modelled).
 void SimVehicle::lift_if_taut(sim::World& w) {
   const Eigen::Vector3d top = w.robot.tag_center_world();
   if (w.uav.tether_m() >= (w.uav.pose().position_m - top).norm()) return;
-  sim::UavPose level = w.uav.pose();
-  level.roll_deg = level.pitch_deg = 0;
-  w.robot.hang(level, w.uav.tether_m());
+  w.hang_robot(w.uav.tether_m());
 }
 
 }  // namespace nadir

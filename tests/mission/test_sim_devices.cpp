@@ -1,6 +1,6 @@
 // The simulator behind the mission's device interfaces: the vehicle yaws and
 // lowers the robot, the stereo source yields a dense cloud, and the tracker
-// finds the robot's tag once it is down.
+// finds the robot's tag once it is down, off the vertical by the swing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +56,14 @@ TEST(SimDevices, LoweredRobotTouchesDownAndIsTracked) {
   const double altitude = v.state().pose.altitude_m;
   EXPECT_NEAR(obs->range_m, altitude - 0.2, 0.15) << "tag on a 0.2 m robot below the UAV";
   EXPECT_LT(std::hypot(obs->north_m, obs->east_m), 0.2) << "touched down right below";
+  // ... off the vertical by the tether's swing: within 1 deg of line and robot
+  // (at most the altitude), and never plumb (engine/sim/swing.h).
+  const std::optional<sim::RobotPose> touchdown = sim->touchdown_truth();
+  ASSERT_TRUE(touchdown);
+  const double offset_m = std::hypot(touchdown->base_center_m.x() - v.state().pose.east_m,
+                                     touchdown->base_center_m.y() - v.state().pose.north_m);
+  EXPECT_GT(offset_m, 0.001);
+  EXPECT_LE(offset_m, altitude * std::sin(M_PI / 180));
 }
 
 // The default mission scene: the site lies under a suspended cable, which

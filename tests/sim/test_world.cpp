@@ -33,8 +33,11 @@ TEST(World, LoweredRobotTouchesDownAndTiltsWithTheGround) {
   for (int k = 0; k < 1000 && t_down < 0; ++k) {
     w->step(0.01);
     if (w->robot.state() == RobotState::kHanging) {
-      // Hanging: the tether length sets the height.
-      EXPECT_NEAR(w->robot.tag_center_world().z(), 2.5 - w->uav.tether_m(), 1e-9);
+      // Hanging: the tether length sets the height, less what the swing
+      // (at most 1 deg off the vertical) lifts it by.
+      const double tether_m = w->uav.tether_m();
+      EXPECT_NEAR(w->robot.tag_center_world().z(), 2.5 - tether_m,
+                  tether_m * (1 - std::cos(M_PI / 180)) + 1e-9);
     } else {
       t_down = w->uav.time_s();
     }
