@@ -113,8 +113,12 @@ void draw_cable_grounds(cv::Mat& image, const SiteAnalysis& a) {
     const auto mid = ground_pixel(g, at, z_sum / n);
     if (!mid) continue;
     char text[48];
-    if (l.fitted)
+    // A sag under 2 cm (or a fit bowing up) is within stereo's noise on a
+    // 2 m span: the height alone is told.
+    if (l.fitted && l.sag_m >= 0.02)
       std::snprintf(text, sizeof text, "%.2f m up, sags %.2f m", l.min_height_m(), l.sag_m);
+    else if (l.fitted)
+      std::snprintf(text, sizeof text, "%.2f m up", l.min_height_m());
     else
       std::snprintf(text, sizeof text, "%.2f m up", cable.height_m);
     outlined_text(image, text, {mid->x + 6, mid->y - 6});
