@@ -109,8 +109,12 @@ void SceneView::draw(MissionControl& mission, const Rect& r, ViewSettings& s) {
   const CaptureOutcome* c2 = m.capture(2);
   if (!c1 && !c2) {
     ImGui::Spacing();
-    ImGui::TextWrapped("%s", m.busy.empty() ? "No capture yet: start the mission (Enter)."
-                                            : (m.busy + "...").c_str());
+    const char* idle = m.state == MissionState::Reposition
+                           ? "Re-surveying: the UAV flies to the new point, then captures the "
+                             "terrain again (the earlier survey stays in the log, its cables "
+                             "stay hazards)."
+                           : "No capture yet: start the mission (Enter).";
+    ImGui::TextWrapped("%s", m.busy.empty() ? idle : (m.busy + "...").c_str());
     ImGui::End();
     return;
   }
