@@ -47,9 +47,12 @@ MissionConfig auto_config(double rotation_deg) {
 }
 
 // Runs the mission with the scripted operator until it ends.
-void drive(Mission& mission, SimDevices& sim, ManualClock& clock) {
+void drive(Mission& mission, SimDevices& sim, ManualClock& clock, int max_resurveys) {
   SimDevices* devices = &sim;
-  AutoOperator op(mission, [devices](double f, double t) { devices->drive_robot(f, t); });
+  AutoOperatorScript script;
+  script.max_resurveys = max_resurveys;
+  AutoOperator op(
+      mission, [devices](double f, double t) { devices->drive_robot(f, t); }, script);
   while (!is_terminal(mission.model().state) && mission.model().t_s < 900) {
     op.act();
     clock.advance(kTickS);
@@ -58,15 +61,16 @@ void drive(Mission& mission, SimDevices& sim, ManualClock& clock) {
 }
 
 // RotationDeg: the turn between the two views (5 deg is under twice the
-// blind cone: the coverage plan adds an extra view).
-template <int RotationDeg>
+// blind cone: the coverage plan adds an extra view). Seed and Resurveys:
+// the scripted operator's re-surveys when no site passes (seed 1 needs one).
+template <int RotationDeg, std::uint64_t Seed = kSeed, int Resurveys = 0>
 class ResumeFixture : public ::testing::Test {
  protected:
   static inline bool suite_ready_ = false;
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     path_ = dir_->file("whole.db");
-    auto sim = SimDevices::create({"mission_default", kSeed, false});
+    auto sim = SimDevices::create({"mission_default", Seed, false});
     ASSERT_TRUE(sim.ok()) << sim.error().message;
     auto store = SqliteMissionStore::open(path_);
     ASSERT_TRUE(store.ok()) << store.error().message;
@@ -74,8 +78,8 @@ class ResumeFixture : public ::testing::Test {
     const MissionConfig config = auto_config(RotationDeg);
     Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
     ASSERT_TRUE(
-        mission.open(sim_mission_info("resume", "mission_default", kSeed, config, **sim)).ok());
-    drive(mission, **sim, clock);
+        mission.open(sim_mission_info("resume", "mission_default", Seed, config, **sim)).ok());
+    drive(mission, **sim, clock, Resurveys);
     ASSERT_EQ(mission.model().state, MissionState::Done);
     live_ = new MissionModel(mission.model());
     suite_ready_ = true;
@@ -147,7 +151,7 @@ class ResumeFixture : public ::testing::Test {
     Mission mission((*sim)->devices(), **store, clock, config, /*synchronous_work=*/true);
     EXPECT_TRUE(mission.resume(*recorded).ok());
     const std::size_t before = mission.model().track.size();
-    drive(mission, **sim, clock);
+    drive(mission, **sim, clock, Resurveys);
     r.final_state = mission.model().state;
     for (std::size_t i = before; i < mission.model().track.size(); ++i) {
       ++r.new_samples;
@@ -164,15 +168,16 @@ class ResumeFixture : public ::testing::Test {
   static std::string path_;
   static MissionModel* live_;  // the whole mission as it ended
 };
-template <int R>
-TempDir* ResumeFixture<R>::dir_ = nullptr;
-template <int R>
-std::string ResumeFixture<R>::path_;
-template <int R>
-MissionModel* ResumeFixture<R>::live_ = nullptr;
+template <int R, std::uint64_t S, int N>
+TempDir* ResumeFixture<R, S, N>::dir_ = nullptr;
+template <int R, std::uint64_t S, int N>
+std::string ResumeFixture<R, S, N>::path_;
+template <int R, std::uint64_t S, int N>
+MissionModel* ResumeFixture<R, S, N>::live_ = nullptr;
 
 using ResumeTest = ResumeFixture<45>;
 using ResumeExtraViewTest = ResumeFixture<5>;
+using ResumeResurveyTest = ResumeFixture<45, 1, 1>;
 
 TEST_F(ResumeTest, InTrackTheRobotIsSeenAgain) {
   RawDb raw(path_);
@@ -280,6 +285,25 @@ TEST_F(ResumeExtraViewTest, InTheExtraViewsStepsTheMissionCompletes) {
   EXPECT_EQ(r.final_state, MissionState::Done);
   EXPECT_EQ(r.site_row, live_->site.row);
   EXPECT_EQ(r.site_col, live_->site.col);
+}
+
+// Killed while flying to the re-survey point, or in the second survey's
+// first capture: the resumed mission flies on, surveys again and completes.
+TEST_F(ResumeResurveyTest, InTheResurveyTheMissionCompletes) {
+  ASSERT_EQ(live_->resurveys, 1);
+  const std::int64_t reposition = entered(MissionState::Reposition);
+  ASSERT_GT(reposition, 0);
+  const std::int64_t again = seq_of("kind = 'state_changed' AND state = 'Capture1' AND seq > " +
+                                    std::to_string(reposition));
+  ASSERT_GT(again, reposition);
+  for (const auto& [seq, state] : {std::pair{reposition, MissionState::Reposition},
+                                   std::pair{again, MissionState::Capture1}}) {
+    SCOPED_TRACE(mission_state_name(state));
+    const Resumed r = resume(cut_after(seq, std::string(mission_state_name(state)) + "2.db"));
+    EXPECT_EQ(r.state_at_resume, state);
+    EXPECT_EQ(r.final_state, MissionState::Done);
+    EXPECT_FALSE(r.aborted_for_no_site);
+  }
 }
 
 }  // namespace
