@@ -220,12 +220,9 @@ std::string replay_instruction(const MissionModel& m) {
                        (m.site.by == ev::ChosenBy::Recommendation ? ", the recommendation."
                                                                   : ", chosen by the operator.")
                  : std::string("No site was chosen yet.");
-    case MissionState::Reposition:
-      return m.resurvey_target
-                 ? m.resurvey_target->reason.empty()
-                       ? "Flying to a re-survey point."
-                       : "Flying to a re-survey point: " + m.resurvey_target->reason + "."
-                 : "Flying to a re-survey point.";
+    case MissionState::Reposition:  // a re-survey always has a reason (Mission::resurvey)
+      return "Flying to a re-survey point" +
+             (m.resurvey_target ? ": " + m.resurvey_target->reason : std::string()) + ".";
     case MissionState::Lower:
       return format("Lowering the robot: %.2f m of tether out, altitude %.2f m.",
                     m.vehicle.pose.tether_m, m.vehicle.pose.altitude_m);

@@ -425,3 +425,25 @@ TEST(MissionTable, EveryStateButTheEndsCanAbort) {
 
 }  // namespace
 }  // namespace nadir
+
+namespace nadir {
+namespace {
+
+// The re-survey's flight says where it goes and how far is left, live, and
+// why it was asked for in a replay.
+TEST(StepGuidanceTest, TheResurveyFlightSaysWhereAndWhy) {
+  MissionModel m;
+  m.state = MissionState::Reposition;
+  m.resurvey_target = ev::ResurveyRequested{3.0, 4.0, 12, 7, 2, "a closer look"};
+  const StepGuidance live = step_guidance(m);
+  EXPECT_EQ(live.title, "1. Re-survey: flying to the new point");
+  EXPECT_EQ(live.instruction,
+            "Re-survey 2: 5.00 m to go to hover over cell (12, 7) of the old map.");
+  EXPECT_TRUE(live.blocking.empty());
+  EXPECT_EQ(step_guidance(m, GuidanceMode::Replay).instruction,
+            "Flying to a re-survey point: a closer look.");
+  EXPECT_EQ(mission_step_number(MissionState::Reposition), 1);
+}
+
+}  // namespace
+}  // namespace nadir
