@@ -21,3 +21,8 @@ set_tests_properties(gui_lost_quit PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN
 add_test(NAME gui_full_disk
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_full_disk_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(gui_full_disk PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)
+# gui_resurvey: no site from the first hover (seed 1); R re-surveys and the
+# second survey proposes one (issue 10).
+add_test(NAME gui_resurvey
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_resurvey_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(gui_resurvey PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)
