@@ -48,10 +48,15 @@ void append_moved_cables(const CaptureOutcome& from, const CaptureOutcome& to,
       p.x_m = q[0], p.y_m = q[1];
     }
     g.line = transformed(g.line, t);
-    // Carried across `to`'s ground too, which may reach beyond `from`'s.
+    // Sampled once across both grounds: `from`'s stretch and `to`'s, which
+    // may reach beyond it.
     if (g.line.fitted) {
-      std::vector<GroundPoint> across = sample_cable_line(g.line, reach, kCableLineSpacingM);
-      g.below_m.insert(g.below_m.end(), across.begin(), across.end());
+      GroundBox both = reach;
+      for (const GroundPoint& p : g.below_m) {
+        both.x_min_m = std::min(both.x_min_m, p.x_m), both.x_max_m = std::max(both.x_max_m, p.x_m);
+        both.y_min_m = std::min(both.y_min_m, p.y_m), both.y_max_m = std::max(both.y_max_m, p.y_m);
+      }
+      g.below_m = sample_cable_line(g.line, both, kCableLineSpacingM);
     }
     const auto same =
         std::find_if(cables.begin(), cables.begin() + std::ptrdiff_t(own),

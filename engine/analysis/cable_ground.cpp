@@ -124,7 +124,7 @@ CableGround locate(const PointCloud& cloud, const PixelPoints& at, const PlaneGr
   if (g.line.fitted)
     g.below_m = sample_cable_line(g.line, cable_line_reach(grid), kCableLineSpacingM);
   if (!g.below_m.empty()) return g;
-  for (const CablePoint& p : own) g.below_m.push_back({p.x_m, p.y_m, g.height_m});
+  for (const CablePoint& p : own) g.below_m.push_back({p.x_m, p.y_m});
   for (PixelRC px : without)
     if (auto b = ray_below_cable(grid, px, cable_depth_m)) g.below_m.push_back(*b);
   for (GroundPoint& p : g.below_m) p.height_m = g.height_m;

@@ -20,6 +20,7 @@
 #include "db/sqlite_connection.h"
 #include "db/sqlite_mission_store.h"
 #include "engine/common/angles.h"
+#include "mission/alarm_keys.h"
 #include "mission/auto_operator.h"
 #include "mission/recorded_mission.h"
 #include "mission/resume_point.h"
@@ -126,6 +127,7 @@ class ResumeFixture : public ::testing::Test {
     MissionState final_state = MissionState::Idle;
     std::size_t new_samples = 0, new_detected = 0;
     bool aborted_for_no_site = false;
+    bool move_timed_out = false;  // the re-survey's move was not re-commanded at once
     int site_row = -1, site_col = -1;
   };
 
@@ -159,6 +161,8 @@ class ResumeFixture : public ::testing::Test {
     }
     for (const MissionEvent& e : mission.model().log)
       r.aborted_for_no_site |= e.text.find("no traversable site") != std::string::npos;
+    for (const Alarm& a : mission.model().alarms.all())
+      r.move_timed_out |= a.key == alarm_key::kRepositionTimeout;
     r.site_row = mission.model().site.row;
     r.site_col = mission.model().site.col;
     return r;
@@ -303,6 +307,7 @@ TEST_F(ResumeResurveyTest, InTheResurveyTheMissionCompletes) {
     EXPECT_EQ(r.state_at_resume, state);
     EXPECT_EQ(r.final_state, MissionState::Done);
     EXPECT_FALSE(r.aborted_for_no_site);
+    EXPECT_FALSE(r.move_timed_out) << "the resumed mission flies to the point at once";
   }
 }
 
