@@ -32,9 +32,9 @@ std::optional<CloudFormat> detect_cloud_format(std::string_view bytes) {
 }
 
 Expected<LoadedCloud> load_cloud(const std::string& path) {
-  // Mapped, not copied: a zero-filled copy of a 17 MB file cost more than
-  // parsing it.
-  Expected<FileBytes> file = map_file_bytes(path);
+  // One read into memory never zero-filled: a zero-filled copy of a 17 MB
+  // file cost more than parsing it.
+  Expected<FileBytes> file = load_file_bytes(path);
   if (!file) return file.error();
   const std::string_view bytes = file->view();
   const std::optional<CloudFormat> format = detect_cloud_format(bytes);

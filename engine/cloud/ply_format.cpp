@@ -17,7 +17,6 @@
 
 #include "engine/cloud/format_support.h"
 #include "engine/cloud/ply_header.h"
-#include "engine/common/scratch_memory.h"
 
 namespace nadir {
 namespace {
@@ -183,7 +182,7 @@ bool is_nadir_layout(const Element& e) {
 // Nadir's own layout in one tight loop: the same values and checks as the
 // general loop (floats finite, pixel indices under the limit). False at the
 // first vertex it would refuse, leaving the explanation to the general loop.
-bool read_nadir_vertices(const char* d, std::size_t count, std::vector<CloudPoint>& out) {
+bool read_nadir_vertices(const char* d, std::size_t count, CloudPoints& out) {
   // resize() costs one memset of memory parse() reserved; push_back() would
   // cost more, its end pointer going through memory at every vertex.
   out.resize(count);
@@ -244,7 +243,7 @@ class Parser {
   std::size_t vertex_first_line_ = 0;        // ASCII: line of vertex 1
   std::size_t vertex_offset_ = 0;            // binary: byte offset of vertex 1
   std::vector<std::size_t> vertex_offsets_;  // binary with list properties
-  std::vector<CloudPoint> points_;
+  CloudPoints points_;
 };
 
 std::optional<Error> Parser::check_counts() {
@@ -417,7 +416,6 @@ Expected<PointCloud> Parser::parse() {
   vertex_first_line_ = h_.first_body_line;
   if (auto error = check_counts()) return *error;
   points_.reserve(std::size_t(h_.elements[h_.vertex].count));
-  advise_huge_pages(points_.data(), points_.capacity() * sizeof(CloudPoint));
   if (auto error = h_.binary ? read_binary_body() : read_ascii_body()) return *error;
 
   PointCloud cloud;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/huge_page_allocator.h"
+
 namespace nadir {
 
 // One matched pixel. Camera frame: x right, y down, z along the optical axis
@@ -21,14 +23,22 @@ struct CloudPoint {
   std::uint8_t r = 0, g = 0, b = 0;
 };
 
+// An image's bytes, in huge pages too: a 640x480 image is 225 fresh 4 KiB
+// pages, about 3 ms of faults here, against one 2 MiB page.
+using ImageBytes = std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>>;
+
 // The reference (left) camera image, 8-bit RGB, row-major, 3 bytes a pixel.
 struct RgbImage {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgb;
+  ImageBytes rgb;
 
   bool empty() const { return width <= 0 || height <= 0; }
 };
+
+// A cloud's points: 7 MB for a full 640x480 cloud, filled right after
+// allocation, so in huge pages.
+using CloudPoints = std::vector<CloudPoint, HugePageAllocator<CloudPoint>>;
 
 // Points are stored sparsely (holes = pixels without a point) in the order
 // they were produced or read, which keeps file round-trips exact. Every
@@ -38,7 +48,7 @@ struct PointCloud {
   int width = 0;  // pixels of the reference image
   int height = 0;
   std::string time;  // capture timestamp as written in the file (#time=)
-  std::vector<CloudPoint> points;
+  CloudPoints points;
   RgbImage image;  // may be empty when the source had no image
 
   // Fraction of pixels that have a point, in [0, 1].

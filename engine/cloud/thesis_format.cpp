@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "engine/cloud/format_support.h"
-#include "engine/common/scratch_memory.h"
 
 namespace nadir {
 namespace {
@@ -219,7 +218,6 @@ Expected<PointCloud> Parser::parse() {
   // Huge pages for the point array (7 MB at 640x480), asked for before the
   // first touch: fresh 4 KiB pages would cost more than parsing into them.
   cloud.points.reserve(std::size_t(count));
-  advise_huge_pages(cloud.points.data(), cloud.points.capacity() * sizeof(CloudPoint));
   cloud.points.resize(std::size_t(count));
   std::string problem;
   for (std::size_t k = 0; k < count; ++k) {

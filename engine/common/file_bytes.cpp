@@ -1,7 +1,5 @@
-// Whole-file reads (mapped, or one read) and atomic writes with clear errors.
+// Whole-file reads (into scratch memory, or a string) and atomic writes with clear errors.
 #include "engine/common/file_bytes.h"
-
-#include <sys/mman.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -15,51 +13,15 @@
 
 namespace nadir {
 
-FileBytes::FileBytes(FileBytes&& other) noexcept { *this = std::move(other); }
-
-FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
-  if (this == &other) return *this;
-  release();
-  mapped_ = std::exchange(other.mapped_, false);
-  size_ = std::exchange(other.size_, 0);
-  owned_ = std::move(other.owned_);
-  data_ = mapped_ ? std::exchange(other.data_, nullptr) : owned_.data();
-  other.data_ = nullptr;
-  return *this;
-}
-
-FileBytes::~FileBytes() { release(); }
-
-void FileBytes::release() {
-  if (mapped_ && data_) ::munmap(const_cast<char*>(data_), size_);
-  data_ = nullptr;
-  size_ = 0;
-  mapped_ = false;
-  owned_.clear();
-}
-
-Expected<FileBytes> map_file_bytes(const std::string& path, std::uint64_t max_bytes) {
+Expected<FileBytes> load_file_bytes(const std::string& path, std::uint64_t max_bytes) {
   // The input-file checks: a regular file only, never a FIFO or a device.
   auto f = InputFile::open(path);
   if (!f) return f.error();
   FileBytes bytes;
-  const std::uint64_t size = f->size_bytes();
-  if (size > 0 && size <= max_bytes) {
-    void* p = ::mmap(nullptr, std::size_t(size), PROT_READ, MAP_PRIVATE, f->fd(), 0);
-    if (p != MAP_FAILED) {
-      ::madvise(p, std::size_t(size), MADV_SEQUENTIAL);  // read once, front to back
-      bytes.data_ = static_cast<const char*>(p);
-      bytes.size_ = std::size_t(size);
-      bytes.mapped_ = true;
-      return bytes;
-    }
-  }
-  // Too large (read_all names the limit), empty, or not mappable: one read.
-  auto read = f->read_all(path, max_bytes);
+  auto read =
+      f->read_into(path, max_bytes, [&](std::size_t n) { return bytes.buffer_.reserve(n); });
   if (!read) return read.error();
-  bytes.owned_ = std::move(*read);
-  bytes.data_ = bytes.owned_.data();
-  bytes.size_ = bytes.owned_.size();
+  bytes.size_ = *read;
   return bytes;
 }
 

@@ -7,38 +7,28 @@
 #include <string_view>
 
 #include "engine/common/expected.h"
+#include "engine/common/scratch_memory.h"
 
 namespace nadir {
 
-// A whole file's bytes without a zero-filled copy: mapped read-only (the
-// page cache's own pages) where the file can be mapped, read once otherwise.
-// Move-only; view() lives as long as the FileBytes. A mapped file that
-// another process truncates while it is being read ends the process with
-// SIGBUS, as for any mapped file; captures are written atomically
-// (write_file_atomically), so Nadir's own files never shrink in place.
+// A whole file's bytes, read once into memory that is never zero-filled
+// (huge pages for a large file). Measured on a 6 MB binary PLY in a fresh
+// process: read + parse 3.4 ms, against 4.6 ms parsing a MAP_POPULATE
+// mapping of the page cache (its 4 KiB pages cost the parse TLB misses) and
+// 13 ms with a zero-filled std::string. Move-only; view() lives as long as
+// the FileBytes.
 class FileBytes {
  public:
-  FileBytes() = default;
-  FileBytes(FileBytes&& other) noexcept;
-  FileBytes& operator=(FileBytes&& other) noexcept;
-  FileBytes(const FileBytes&) = delete;
-  FileBytes& operator=(const FileBytes&) = delete;
-  ~FileBytes();
-
-  std::string_view view() const { return {data_, size_}; }
-  bool mapped() const { return mapped_; }
+  std::string_view view() const { return {buffer_.data(), size_}; }
 
  private:
-  friend Expected<FileBytes> map_file_bytes(const std::string& path, std::uint64_t max_bytes);
-  void release();
-  const char* data_ = nullptr;
+  friend Expected<FileBytes> load_file_bytes(const std::string& path, std::uint64_t max_bytes);
+  ScratchArray<char> buffer_;
   std::size_t size_ = 0;
-  bool mapped_ = false;
-  std::string owned_;  // when the file could not be mapped
 };
 
 // Refuses files larger than max_bytes (a guard against absurd inputs).
-Expected<FileBytes> map_file_bytes(const std::string& path, std::uint64_t max_bytes = 1ull << 31);
+Expected<FileBytes> load_file_bytes(const std::string& path, std::uint64_t max_bytes = 1ull << 31);
 
 // A copy in a string, for small files (parameters, calibrations, scenes).
 Expected<std::string> read_file_bytes(const std::string& path,

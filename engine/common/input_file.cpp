@@ -67,21 +67,34 @@ InputFile::~InputFile() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-Expected<std::string> InputFile::read_all(const std::string& path, std::uint64_t max_bytes) const {
+Status InputFile::check_size(const std::string& path, std::uint64_t max_bytes) const {
   if (size_bytes_ > max_bytes)
     return Error{path + ": file is " + std::to_string(size_bytes_) +
                  " bytes, more than the limit of " + std::to_string(max_bytes)};
-  std::string bytes;
-  bytes.resize(std::size_t(size_bytes_));
+  return Ok{};
+}
+
+Expected<std::size_t> InputFile::read_fully(const std::string& path, char* out,
+                                            std::size_t bytes) const {
   std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::pread(fd_, bytes.data() + done, bytes.size() - done, off_t(done));
+  while (done < bytes) {
+    const ssize_t n = ::pread(fd_, out + done, bytes - done, off_t(done));
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) return os_error(path, "read failed", errno);
     if (n == 0) break;  // shrank while being read
     done += std::size_t(n);
   }
-  bytes.resize(done);
+  return done;
+}
+
+Expected<std::string> InputFile::read_all(const std::string& path, std::uint64_t max_bytes) const {
+  std::string bytes;
+  auto read = read_into(path, max_bytes, [&](std::size_t n) {
+    bytes.resize(n);
+    return bytes.data();
+  });
+  if (!read) return read.error();
+  bytes.resize(*read);
   return bytes;
 }
 

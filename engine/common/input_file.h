@@ -3,6 +3,7 @@
 // instead of a hang; outputs go only onto a regular file or a new path.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -27,9 +28,19 @@ class InputFile {
   std::uint64_t size_bytes() const { return size_bytes_; }
   // Reads the whole file, refusing one larger than max_bytes.
   Expected<std::string> read_all(const std::string& path, std::uint64_t max_bytes) const;
+  // The same into memory from `buffer(size_bytes)`, which returns at least
+  // that many bytes; the bytes read (fewer if the file shrank meanwhile).
+  template <typename Buffer>
+  Expected<std::size_t> read_into(const std::string& path, std::uint64_t max_bytes,
+                                  Buffer&& buffer) const {
+    if (Status s = check_size(path, max_bytes); !s) return s.error();
+    return read_fully(path, buffer(std::size_t(size_bytes_)), std::size_t(size_bytes_));
+  }
 
  private:
   InputFile(int fd, std::uint64_t size) : fd_(fd), size_bytes_(size) {}
+  Status check_size(const std::string& path, std::uint64_t max_bytes) const;
+  Expected<std::size_t> read_fully(const std::string& path, char* out, std::size_t bytes) const;
   int fd_ = -1;
   std::uint64_t size_bytes_ = 0;
 };

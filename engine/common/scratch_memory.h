@@ -21,6 +21,8 @@ namespace scratch_detail {
 // the huge-page advice. `mapped` is what release() needs back.
 void* acquire(std::size_t bytes, std::size_t& mapped);
 void release(void* data, std::size_t mapped);
+// What acquire(bytes, mapped) sets `mapped` to: a function of the size alone.
+std::size_t mapped_bytes(std::size_t bytes);
 }  // namespace scratch_detail
 
 // A growable array of trivially copyable T whose contents are unspecified

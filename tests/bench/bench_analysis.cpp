@@ -207,7 +207,7 @@ BENCHMARK(BM_Site)
 // point): from the caches when the cloud is all the analysis touches, from
 // memory when something else ran in between (a capture's stereo matching,
 // another process), which is the analysis' usual case.
-float sum_z(const std::vector<CloudPoint>& points) {
+float sum_z(const CloudPoints& points) {
   float sum[4] = {0, 0, 0, 0};  // four chains, so that the adds do not set the pace
   const std::size_t n = points.size() & ~std::size_t(3);
   for (std::size_t i = 0; i < n; i += 4)

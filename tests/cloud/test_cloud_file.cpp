@@ -84,6 +84,20 @@ TEST_F(CloudFile, SavesAndLoadsEveryFormat) {
   EXPECT_EQ(line, "format ascii 1.0");
 }
 
+// A full-size cloud's file (7 MB binary, 16 MB thesis) is read into a huge-page
+// buffer, not the heap: the same points come back.
+TEST_F(CloudFile, LoadsAFullSizeCloudReadIntoHugePages) {
+  testing::SyntheticScene s;
+  s.hole_fraction = 0.1;
+  const PointCloud full = testing::make_synthetic_cloud(s);
+  for (const std::string name : {"full.ply", "full.ppm"}) {
+    ASSERT_TRUE(save_cloud(path(name), full).ok());
+    const auto loaded = load_cloud(path(name));
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_TRUE(test_util::same_points(full, loaded->cloud)) << name;
+  }
+}
+
 TEST_F(CloudFile, DetectionIgnoresTheFileName) {
   write(path("actually_ply.ppm"), format_ply_cloud(cloud_, PlyEncoding::Ascii));
   const auto loaded = load_cloud(path("actually_ply.ppm"));

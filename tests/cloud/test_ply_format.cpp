@@ -52,7 +52,7 @@ TEST_P(PlyRoundTrip, IsExactWithHoles) {
   // PLY keeps no image: it is rebuilt from the point colours, black in holes.
   ASSERT_EQ(back->image.width, 40);
   ASSERT_EQ(back->image.height, 30);
-  std::vector<std::uint8_t> expected(40 * 30 * 3, 0);
+  ImageBytes expected(40 * 30 * 3, 0);
   for (const CloudPoint& p : cloud.points) {
     const std::size_t at = (std::size_t(p.row) * 40 + p.col) * 3;
     expected[at] = p.r;

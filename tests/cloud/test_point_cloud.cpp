@@ -9,6 +9,27 @@ namespace {
 
 TEST(PointCloud, CompactInMemory) { EXPECT_LE(sizeof(CloudPoint), 24u); }
 
+// The points live in huge-page blocks from 256 KiB on: growing across that
+// size (heap to mapping) and between mappings keeps every value.
+TEST(PointCloud, PointsKeepTheirValuesAsTheyGrowIntoHugePages) {
+  CloudPoints points;
+  for (int k = 0; k < 300000; ++k) {  // 7.2 MB: several reallocations, both kinds
+    CloudPoint p;
+    p.x_m = float(k);
+    p.col = std::uint16_t(k % 640);
+    points.push_back(p);
+  }
+  for (int k = 0; k < 300000; k += 997) {
+    ASSERT_EQ(points[std::size_t(k)].x_m, float(k));
+    ASSERT_EQ(points[std::size_t(k)].col, k % 640);
+  }
+  CloudPoints copy = points;
+  points.clear();
+  points.shrink_to_fit();
+  EXPECT_EQ(copy.size(), 300000u);
+  EXPECT_EQ(copy.back().x_m, 299999.0f);
+}
+
 TEST(SyntheticCloud, FlatGroundIsAtAltitude) {
   testing::SyntheticScene s;
   s.altitude_m = 2.0;

@@ -102,7 +102,7 @@ TEST(PlaneGrid, FarAwayCloudStaysWellConditioned) {
 // Keeps the points of cell (0, 0) accepted by `keep`, all others untouched.
 template <typename Keep>
 PointCloud thin_cell00(PointCloud cloud, Keep keep) {
-  std::vector<CloudPoint> out;
+  CloudPoints out;
   for (const CloudPoint& p : cloud.points) {
     const bool in00 = p.row < 16 && p.col < 21;
     if (!in00 || keep(p)) out.push_back(p);
