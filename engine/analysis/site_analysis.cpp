@@ -17,7 +17,7 @@ void judge_ground(SiteAnalysis& result, const GroundPoints& ground, const Terrai
   step.restart();
   const std::vector<GroundPoint> hazards = cable_hazards(result.cable_grounds);
   result.site = recommend_site(
-      {result.grid, result.traversability, ground.cloud, hazards, site, ground.skip});
+      {result.grid, result.traversability, ground.cloud, hazards, site, ground.skip, &ws.site});
   result.timings.site_ms += step.elapsed_ms();
 }
 

@@ -12,6 +12,7 @@
 #include "engine/cloud/point_cloud.h"
 #include "engine/terrain/plane_grid.h"
 #include "engine/terrain/site.h"
+#include "engine/terrain/site_scratch.h"
 #include "engine/terrain/traversability.h"
 
 namespace nadir {
@@ -56,13 +57,12 @@ struct SiteAnalysis {
 // whoever analyses capture after capture — the mission, the console, a
 // benchmark — keeps one workspace and passes it to every call. A workspace
 // serves one analysis at a time; results never depend on what it held.
-// The site choice keeps its own buffers (engine/terrain/site.*); it gets a
-// member here when it takes a scratch argument.
 struct AnalysisWorkspace {
   PlaneGridScratch planes;
   TraversabilityScratch traversability;
   CableScratch cables;
   std::vector<std::uint8_t> cable_points;  // one flag per point: a cable's own
+  SiteScratch site;
 };
 
 // The points the ground's planes were fitted to: a cloud, less the points

@@ -11,7 +11,9 @@
 
 #include "engine/common/string_printf.h"
 #include "engine/terrain/cell_geometry.h"
+#include "engine/terrain/lattice_disc.h"
 #include "engine/terrain/segment_index.h"
+#include "engine/terrain/site_scratch.h"
 
 namespace nadir {
 namespace {
@@ -334,33 +336,81 @@ double disc_coverage(const PlaneGrid& grid, const CellPlane& cell, double radius
   return std::min(1.0, points / pixels);
 }
 
-void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessment& a) {
-  const CellPlane& cell = in.grid.at(a.row, a.col);
-  const Point2 centre = cell_centre(in.grid, cell);
+// judge_ground's first rules: enough points and enough of the disc seen;
+// false when refused.
+bool seen_enough(const SiteInputs& in, const CellPlane& cell, SiteAssessment& a) {
   const SiteParams& p = in.params;
-  a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
-                             p.step_bin_m);
   if (p.min_disc_points > 0 && (!a.ground.fitted || a.ground.points < p.min_disc_points)) {
     a.failures.push_back(string_printf("%d points under the footprint (at least %d needed)",
                                        a.ground.points, p.min_disc_points));
-    return;
+    return false;
   }
   const double coverage = disc_coverage(in.grid, cell, a.footprint_radius_m, a.ground.points);
   if (!p.room_on_acceptable_cells && coverage < p.min_disc_coverage) {
     a.failures.push_back(string_printf(
         "stereo saw %.0f%% of the ground under the footprint (at least %.0f%% needed)",
         100 * coverage, 100 * p.min_disc_coverage));
-    return;
+    return false;
   }
-  if (!a.ground.fitted) return;  // judged by room alone (SiteParams::clearance_only)
+  return true;
+}
+
+void tilt_rule(const SiteParams& p, SiteAssessment& a) {
   if (a.ground.tilt_deg > p.max_tilt_deg)
     a.failures.push_back(
         string_printf("the ground under the footprint tilts %.1f deg (limit %.1f deg)",
                       a.ground.tilt_deg, p.max_tilt_deg));
+}
+
+void step_rule(const SiteParams& p, SiteAssessment& a) {
   if (a.ground.step_m > p.max_step_m)
     a.failures.push_back(
         string_printf("the ground under the footprint is %.3f m off level (limit %.3f m)",
                       a.ground.step_m, p.max_step_m));
+}
+
+void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessment& a) {
+  const CellPlane& cell = in.grid.at(a.row, a.col);
+  const Point2 centre = cell_centre(in.grid, cell);
+  a.ground = fit_ground_disc(in.cloud, in.grid, index, centre[0], centre[1], a.footprint_radius_m,
+                             in.params.step_bin_m);
+  if (!seen_enough(in, cell, a)) return;
+  if (!a.ground.fitted) return;  // judged by room alone (SiteParams::clearance_only)
+  tilt_rule(in.params, a);
+  step_rule(in.params, a);
+}
+
+// judge_ground on the lattice (the same points, the plane to the last
+// bits). With `full` false (past the first refusal, where only the kind of
+// refusal counts) a tilted disc's step is not measured, and a stepped one's
+// only up to the first bin over the limit.
+void judge_ground(const SiteInputs& in, SiteScratch& s, SiteAssessment& a, bool full) {
+  const CellPlane& cell = in.grid.at(a.row, a.col);
+  const Point2 centre = cell_centre(in.grid, cell);
+  const SiteParams& p = in.params;
+  const double r = a.footprint_radius_m;
+  const LatticeDiscPlane plane = fit_disc_plane(s.lattice, centre[0], centre[1], r);
+  a.ground = plane.fit;
+  if (!seen_enough(in, cell, a) || !a.ground.fitted) return;
+  tilt_rule(p, a);
+  if (full) {
+    a.ground.step_m =
+        disc_step_m(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, s.step);
+  } else if (a.failures.empty()) {
+    disc_step_exceeds(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, p.max_step_m,
+                      s.step, &a.ground.step_m);
+  }
+  step_rule(p, a);
+}
+
+// Whether a count of `points` under the disc refuses it as too little seen
+// (judge_ground's first two rules); the fewer points, the likelier.
+bool too_few(const SiteInputs& in, const SiteAssessment& a, int points) {
+  const SiteParams& p = in.params;
+  if (p.min_disc_points > 0 && points < p.min_disc_points) return true;
+  return !p.room_on_acceptable_cells &&
+         disc_coverage(in.grid, in.grid.at(a.row, a.col), a.footprint_radius_m, points) <
+             p.min_disc_coverage;
 }
 
 // Whether the ground under the footprint is refused as too little seen
@@ -368,14 +418,20 @@ void judge_ground(const SiteInputs& in, const CellPointIndex& index, SiteAssessm
 // the plane: with too few points, or too little coverage, it is so refused
 // whatever the fit (only the message may differ, when the fit fails).
 bool too_little_seen(const SiteInputs& in, const CellPointIndex& index, const SiteAssessment& a) {
-  const CellPlane& cell = in.grid.at(a.row, a.col);
-  const Point2 centre = cell_centre(in.grid, cell);
-  const SiteParams& p = in.params;
-  const int points = count_ground_disc_points(in.cloud, in.grid, index, centre[0], centre[1],
-                                              a.footprint_radius_m);
-  if (p.min_disc_points > 0 && points < p.min_disc_points) return true;
-  return !p.room_on_acceptable_cells &&
-         disc_coverage(in.grid, cell, a.footprint_radius_m, points) < p.min_disc_coverage;
+  const Point2 centre = cell_centre(in.grid, in.grid.at(a.row, a.col));
+  return too_few(in, a,
+                 count_ground_disc_points(in.cloud, in.grid, index, centre[0], centre[1],
+                                          a.footprint_radius_m));
+}
+
+// The same on the lattice: its whole bins bound the count, which decides
+// most discs; the others are counted.
+bool too_little_seen(const SiteInputs& in, const GroundLattice& lattice, const SiteAssessment& a) {
+  const Point2 centre = cell_centre(in.grid, in.grid.at(a.row, a.col));
+  const auto [least, most] = lattice.count_bounds(centre[0], centre[1], a.footprint_radius_m);
+  const bool refused = too_few(in, a, least);
+  if (refused == too_few(in, a, most)) return refused;
+  return too_few(in, a, lattice.count(centre[0], centre[1], a.footprint_radius_m));
 }
 
 struct Candidate {
@@ -445,7 +501,13 @@ SiteRecommendation judge_in_order(const SiteInputs& in, const std::vector<Candid
   SiteRecommendation site;
   const std::size_t places = heap.size();
   std::make_heap(heap.begin(), heap.end(), ranked_lower);
-  const CellPointIndex index(in.cloud, in.grid, in.skip);
+  // The ground lattice, unless a disc on it could differ from the cell
+  // search's (then every disc is judged through the cells as before).
+  SiteScratch own;
+  SiteScratch& scratch = in.scratch ? *in.scratch : own;
+  scratch.lattice.build(in.cloud, in.grid, in.skip);
+  std::optional<CellPointIndex> index;
+  if (!scratch.lattice.exact()) index.emplace(in.cloud, in.grid, in.skip);
   std::optional<SiteAssessment> best_refused;
   int unseen = 0, tilted = 0, stepped = 0;  // why the ground was refused
   while (!heap.empty()) {
@@ -456,11 +518,15 @@ SiteRecommendation judge_in_order(const SiteInputs& in, const std::vector<Candid
           assessment(in, c.room, in.traversability.region_of_cell[std::size_t(c.idx)], cell);
       // Past the first refusal (whose message the reason quotes) only the
       // kind of refusal counts, and most are told by the points' count.
-      if (best_refused && too_little_seen(in, index, a)) {
+      if (best_refused && (index ? too_little_seen(in, *index, a)
+                                 : too_little_seen(in, scratch.lattice, a))) {
         ++unseen;
         continue;
       }
-      judge_ground(in, index, a);
+      if (index)
+        judge_ground(in, *index, a);
+      else
+        judge_ground(in, scratch, a, !best_refused);
       if (a.safe()) {
         site.found = true;
         site.row = a.row;

@@ -19,6 +19,8 @@ namespace nadir {
 
 // A point on the ground to keep away from (e.g. below a cable), camera
 // frame metres.
+struct SiteScratch;  // engine/terrain/site_scratch.h
+
 struct GroundPoint {
   double x_m = 0, y_m = 0;
   double height_m = 0;  // of what stands there above the ground (a cable's)
@@ -34,6 +36,9 @@ struct SiteInputs {
   // One flag per cloud point: left out of the footprint's disc (a cable's
   // own points); nullptr: every point is ground.
   const std::vector<std::uint8_t>* skip = nullptr;
+  // Buffers kept between choices (results never depend on what they held);
+  // nullptr: the choice uses buffers of its own.
+  SiteScratch* scratch = nullptr;
 };
 
 // How one cell measures up as a site. Distances are camera x/y metres from
