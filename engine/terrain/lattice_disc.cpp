@@ -40,10 +40,6 @@ struct StepBins {
   }
   int col(double px) const { return std::clamp(int((px - x + r) / bin), 0, side - 1); }
   int row(double py) const { return std::clamp(int((py - y + r) / bin), 0, side - 1); }
-  bool in_disc(const LatticePoint& p) const {
-    const double dx = p.x_m - x, dy = p.y_m - y;
-    return dx * dx + dy * dy <= r * r;
-  }
 };
 
 float residual_m(const LatticeDiscPlane& plane, double z_ref, const StepBins& s,
@@ -68,8 +64,7 @@ double disc_step_m(const GroundLattice& lattice, const LatticeDiscPlane& plane, 
   s.bin.clear();
   s.residual_m.clear();
   s.start.assign(nb + 1, 0);
-  lattice.for_each_point_near(x - r, x + r, y - r, y + r, [&](const LatticePoint& p) {
-    if (!bins.in_disc(p)) return;
+  lattice.for_each_point(x, y, r, x - r, x + r, y - r, y + r, [&](const LatticePoint& p) {
     const int b = bins.row(p.y_m) * bins.side + bins.col(p.x_m);
     s.bin.push_back(b);
     s.residual_m.push_back(residual_m(plane, lattice.z_ref_m(), bins, p));
@@ -103,8 +98,8 @@ bool disc_step_exceeds(const GroundLattice& lattice, const LatticeDiscPlane& pla
   lattice.for_each_bin_in_disc(x, y, r, [&](int n, double su, double sv, double sw) {
     const double mx = xr + su / n, my = yr + sv / n;
     const int b = bins.row(my) * bins.side + bins.col(mx);
-    s.estimate_m[std::size_t(b)] += sw - plane.a * (su - n * X) - plane.b * (sv - n * Y) -
-                                    plane.c * n;
+    s.estimate_m[std::size_t(b)] +=
+        sw - plane.a * (su - n * X) - plane.b * (sv - n * Y) - plane.c * n;
     s.estimate_n[std::size_t(b)] += n;
   });
   s.order.resize(nb);
@@ -113,8 +108,9 @@ bool disc_step_exceeds(const GroundLattice& lattice, const LatticeDiscPlane& pla
     const int n = s.estimate_n[std::size_t(b)];
     return n > 0 ? std::abs(s.estimate_m[std::size_t(b)]) / n : -1.0;
   };
-  std::sort(s.order.begin(), s.order.end(),
-            [&](int p, int q) { return estimate(p) > estimate(q) || (estimate(p) == estimate(q) && p < q); });
+  std::sort(s.order.begin(), s.order.end(), [&](int p, int q) {
+    return estimate(p) > estimate(q) || (estimate(p) == estimate(q) && p < q);
+  });
   double step = 0;
   for (const int b : s.order) {
     const int bx = b % bins.side, by = b / bins.side;
@@ -123,14 +119,11 @@ bool disc_step_exceeds(const GroundLattice& lattice, const LatticeDiscPlane& pla
     // The clamped edge bins reach to the disc's edge.
     const double x1 = bx == bins.side - 1 ? x + r : x0 + bins.bin;
     const double y1 = by == bins.side - 1 ? y + r : y0 + bins.bin;
-    lattice.for_each_point_near(bx == 0 ? x - r : x0, x1, by == 0 ? y - r : y0, y1,
-                                [&](const LatticePoint& p) {
-                                  if (!bins.in_disc(p) || bins.col(p.x_m) != bx ||
-                                      bins.row(p.y_m) != by)
-                                    return;
-                                  s.residual_m.push_back(
-                                      residual_m(plane, lattice.z_ref_m(), bins, p));
-                                });
+    lattice.for_each_point(
+        x, y, r, bx == 0 ? x - r : x0, x1, by == 0 ? y - r : y0, y1, [&](const LatticePoint& p) {
+          if (bins.col(p.x_m) == bx && bins.row(p.y_m) == by)
+            s.residual_m.push_back(residual_m(plane, lattice.z_ref_m(), bins, p));
+        });
     const double bin_step =
         bin_step_m(s.residual_m.data(), s.residual_m.data() + s.residual_m.size());
     if (bin_step > limit_m) {

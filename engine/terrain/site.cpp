@@ -394,11 +394,10 @@ void judge_ground(const SiteInputs& in, SiteScratch& s, SiteAssessment& a, bool 
   if (!seen_enough(in, cell, a) || !a.ground.fitted) return;
   tilt_rule(p, a);
   if (full) {
-    a.ground.step_m =
-        disc_step_m(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, s.step);
+    a.ground.step_m = disc_step_m(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, s.step);
   } else if (a.failures.empty()) {
-    disc_step_exceeds(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, p.max_step_m,
-                      s.step, &a.ground.step_m);
+    disc_step_exceeds(s.lattice, plane, centre[0], centre[1], r, p.step_bin_m, p.max_step_m, s.step,
+                      &a.ground.step_m);
   }
   step_rule(p, a);
 }
@@ -518,8 +517,8 @@ SiteRecommendation judge_in_order(const SiteInputs& in, const std::vector<Candid
           assessment(in, c.room, in.traversability.region_of_cell[std::size_t(c.idx)], cell);
       // Past the first refusal (whose message the reason quotes) only the
       // kind of refusal counts, and most are told by the points' count.
-      if (best_refused && (index ? too_little_seen(in, *index, a)
-                                 : too_little_seen(in, scratch.lattice, a))) {
+      if (best_refused &&
+          (index ? too_little_seen(in, *index, a) : too_little_seen(in, scratch.lattice, a))) {
         ++unseen;
         continue;
       }

@@ -138,8 +138,8 @@ void BM_Warm_Site(benchmark::State& state) {
   const std::vector<GroundPoint> hazards = cable_hazards(a.cable_grounds);
   SiteScratch scratch;  // as the analysis workspace keeps it
   measure(state, "warm_site", [&] {
-    benchmark::DoNotOptimize(recommend_site(
-        {a.grid, a.traversability, cloud, hazards, params.site, nullptr, &scratch}));
+    benchmark::DoNotOptimize(
+        recommend_site({a.grid, a.traversability, cloud, hazards, params.site, nullptr, &scratch}));
   });
 }
 BENCHMARK(BM_Warm_Site)->Unit(benchmark::kMillisecond)->MinTime(0.5);
@@ -186,12 +186,9 @@ void BM_Site(benchmark::State& state) {
   if (measured_only) params.cable_clearance_m = 100;
   const SiteAnalysis& a = c.analysis;
   SiteScratch scratch;  // kept between calls, as the analysis workspace keeps it
-  const SiteInputs in{a.grid,
-                      a.traversability,
-                      dense_cloud(),
-                      c.hazards,
-                      params,
-                      a.cable_points > 0 ? &c.ws.cable_points : nullptr,
+  const SiteInputs in{a.grid,        a.traversability,
+                      dense_cloud(), c.hazards,
+                      params,        a.cable_points > 0 ? &c.ws.cable_points : nullptr,
                       &scratch};
   measure(state, site_name(grid, measured_only, brute), [&] {
     benchmark::DoNotOptimize(brute ? brute_force::recommend_site(in) : recommend_site(in));

@@ -72,15 +72,31 @@ TEST(GroundLattice, LeavesOutSkippedPoints) {
               count_ground_disc_points(cloud, grid, index, d.x, d.y, d.r));
 }
 
-// A point outside its cell's box (the grid fitted to other points) could be
-// missed by the cell search: the lattice says it is not exact.
-TEST(GroundLattice, NotExactWhenAPointLiesOutsideItsCellsBox) {
-  PointCloud cloud = platform_cloud();
-  const PlaneGrid grid = fit_plane_grid(cloud, TerrainParams{});
+// Points outside their cell's box (a grid fitted to other points, or a
+// cell too sparse for a plane, whose box stays at the origin) are found only
+// when the box meets the disc, as the cell search finds them; a point
+// without a depth makes the lattice say it is not exact.
+TEST(GroundLattice, PointsOutsideTheirCellsBoxAsTheCellSearch) {
+  PointCloud cloud = platform_cloud(0.002, 0.3);
+  TerrainParams p;
+  p.grid_rows = p.grid_cols = 240;
+  const PlaneGrid grid = fit_plane_grid(cloud, p);
+  for (std::size_t k = 1000; k < cloud.points.size(); k += 5000) cloud.points[k].x_m += 0.05f;
+  const CellPointIndex index(cloud, grid);
   GroundLattice lattice;
   lattice.build(cloud, grid, nullptr);
-  EXPECT_TRUE(lattice.exact());
-  cloud.points[1000].x_m += 0.5f;
+  ASSERT_TRUE(lattice.exact());
+  std::vector<Disc> discs = random_discs(30, 13);
+  discs.push_back({0.1, 0.05, 0.3});  // over the origin: the sparse cells' box
+  for (const Disc& d : discs) {
+    const int n = count_ground_disc_points(cloud, grid, index, d.x, d.y, d.r);
+    EXPECT_EQ(lattice.count(d.x, d.y, d.r), n);
+    EXPECT_EQ(lattice.moments(d.x, d.y, d.r).n, n);
+    const auto [least, most] = lattice.count_bounds(d.x, d.y, d.r);
+    EXPECT_LE(least, n);
+    EXPECT_GE(most, n);
+  }
+  cloud.points[2000].z_m = NAN;
   lattice.build(cloud, grid, nullptr);
   EXPECT_FALSE(lattice.exact());
 }
