@@ -138,15 +138,20 @@ void GroundLattice::build(const PointCloud& cloud, const PlaneGrid& grid,
     ++used_;
   };
   add_layer(inside_, {-kInf, -kInf, kInf, kInf});
-  // The others a layer per distinct box (all the sparse cells share the
-  // unset box at the origin).
-  std::sort(outside_.begin(), outside_.end(),
-            [&](const auto& a, const auto& b) { return box(a.first) < box(b.first); });
+  // The others a layer per cell, but the sparse cells (their box never
+  // set: all at the origin) share one layer; a sort only for the rest, which
+  // are rare (two cells with one box would only be two layers).
+  const std::array<double, 4> unset{0, 0, 0, 0};
+  const auto rest = std::partition(outside_.begin(), outside_.end(),
+                                   [&](const auto& q) { return box(q.first) == unset; });
+  std::sort(rest, outside_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (std::size_t first = 0; first < outside_.size();) {
     const std::array<double, 4> b = box(outside_[first].first);
+    const bool sparse = first < std::size_t(rest - outside_.begin());
+    const std::size_t end = sparse ? std::size_t(rest - outside_.begin()) : outside_.size();
     group_.clear();
     std::size_t last = first;
-    for (; last < outside_.size() && box(outside_[last].first) == b; ++last)
+    for (; last < end && (sparse || outside_[last].first == outside_[first].first); ++last)
       group_.push_back(outside_[last].second);
     add_layer(group_, b);
     first = last;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/terrain/site.h"
+#include "engine/terrain/site_scratch.h"
 #include "tests/support/synthetic_cloud.h"
 #include "tests/terrain/brute_force_site.h"
 
@@ -102,6 +103,21 @@ TEST(SiteIndex, SameChoiceAsTheLoopsUnderEveryRule) {
   p = SiteParams{};
   p.cable_clearance_m = 100;  // every cell measured, none judged
   expect_same({a.grid, a.trav, a.cloud, hazards, p}, "no cell clear");
+}
+
+// Buffers kept from another choice (another cloud and grid) change nothing.
+TEST(SiteIndex, SameChoiceWithBuffersKeptFromAnother) {
+  const Analysed a = analyse(60, 0.002, 320), b = analyse(120, 0.0, 640, false);
+  const std::vector<GroundPoint> hazards = cable_points(0.004);
+  SiteScratch scratch;
+  recommend_site({b.grid, b.trav, b.cloud, hazards, SiteParams{}, nullptr, &scratch});
+  const SiteRecommendation kept =
+      recommend_site({a.grid, a.trav, a.cloud, hazards, SiteParams{}, nullptr, &scratch});
+  const SiteRecommendation fresh = recommend_site({a.grid, a.trav, a.cloud, hazards, SiteParams{}});
+  EXPECT_EQ(kept.found, fresh.found);
+  EXPECT_EQ(kept.row, fresh.row);
+  EXPECT_EQ(kept.col, fresh.col);
+  EXPECT_EQ(kept.reason, fresh.reason);
 }
 
 TEST(SiteIndex, EachCellMeasuresAsByTheLoops) {
