@@ -75,22 +75,22 @@ void Terrain::SurfaceBatch::resize(size_t n) {
 void Terrain::surfaces(SurfaceBatch& b) const {
   const size_t n = b.x_m.size();
   // Pass 1: the height gradient where the normal's four samples are inside
-  // (surface()'s arithmetic), and the albedo.
+  // (normal()'s value from the precomputed differences), and the albedo.
   for (size_t k = 0; k < n; ++k) {
     const double x_m = b.x_m[k], y_m = b.y_m[k];
     const double fx = (x_m - x0_) * inv_cell_, fy = (y_m - y0_) * inv_cell_;
     b.border[k] = h_.empty() || !(fx >= 1 && fy >= 1 && fx < nx_ - 2 && fy < ny_ - 2);
     double gx = 0, gy = 0;
     if (!b.border[k]) {
+      // normal()'s differences of bilinear heights, as the bilinear blend
+      // of the samples' differences (equal but for rounding).
       const int j = int(fx), i = int(fy);
       const double u = fx - j, v = fy - i;
-      const float* r = &h_[size_t(i) * nx_ + j];
-      const ptrdiff_t up = nx_;
-      auto lerp = [u](const float* q) { return (1 - u) * q[0] + u * q[1]; };
-      auto blend = [v](double lo, double hi) { return (1 - v) * lo + v * hi; };
+      const double* d0 = &diff_m_[2 * (size_t(i) * nx_ + j)];
+      const double* d1 = d0 + 2 * size_t(nx_);
       const double half_inv = 0.5 * inv_cell_;
-      gx = (blend(lerp(r + 1), lerp(r + up + 1)) - blend(lerp(r - 1), lerp(r + up - 1))) * half_inv;
-      gy = (blend(lerp(r + up), lerp(r + 2 * up)) - blend(lerp(r - up), lerp(r))) * half_inv;
+      gx = ((1 - v) * ((1 - u) * d0[0] + u * d0[2]) + v * ((1 - u) * d1[0] + u * d1[2])) * half_inv;
+      gy = ((1 - v) * ((1 - u) * d0[1] + u * d0[3]) + v * ((1 - u) * d1[1] + u * d1[3])) * half_inv;
     }
     b.nx[k] = gx;
     b.ny[k] = gy;

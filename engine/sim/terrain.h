@@ -115,7 +115,11 @@ class Terrain {
   double inv_cell_ = 0, inv_texel_ = 0;  // 1 / cell_m, 1 / texel_m
   int nx_ = 0, ny_ = 0;                  // height samples
   double x0_ = 0, y0_ = 0;
-  std::vector<float> h_;           // ny_ * nx_, row = y index
+  std::vector<float> h_;  // ny_ * nx_, row = y index
+  // Per sample, interleaved: h(j + 1) - h(j - 1) and h(i + 1) - h(i - 1) in
+  // metres (0 on the grid's edge). The normal's central differences at a
+  // point are their bilinear blend, so surfaces() reads 8 values, not 12.
+  std::vector<double> diff_m_;
   int tiles_x_ = 0, tiles_y_ = 0;  // coarse max/min mip for skipping
   std::vector<float> tile_max_, tile_min_;
   double min_h_ = 0, max_h_ = 0;

@@ -194,6 +194,18 @@ struct TerrainBuilder {
     t.max_h_ = std::max(0.0, double(*mx));
   }
 
+  // The central differences of every inner sample (see Terrain::diff_m_).
+  void differences() {
+    t.diff_m_.assign(2 * size_t(t.nx_) * t.ny_, 0.0);
+    for (int i = 1; i + 1 < t.ny_; ++i)
+      for (int j = 1; j + 1 < t.nx_; ++j) {
+        const float* h = &t.h_[size_t(i) * t.nx_ + j];
+        double* d = &t.diff_m_[2 * (size_t(i) * t.nx_ + j)];
+        d[0] = double(h[1]) - double(h[-1]);
+        d[1] = double(h[t.nx_]) - double(h[-t.nx_]);
+      }
+  }
+
   void texture(std::uint32_t seed);
 };
 
@@ -333,6 +345,7 @@ Terrain Terrain::generate(const TerrainSpec& spec, std::uint32_t seed) {
   b.landforms();
   b.rigid_objects();
   b.mip();
+  b.differences();
   b.texture(seed);
   return t;
 }
