@@ -18,8 +18,8 @@ nadir_module(nadir_stereo  engine/stereo  nadir_cloud opencv_core opencv_imgproc
 nadir_module(nadir_sim     engine/sim     nadir_cloud nadir_stereo nlohmann_json::nlohmann_json apriltag::apriltag opencv_core opencv_imgproc Eigen3::Eigen)
 nadir_module(nadir_experiments engine/experiments nadir_sim nadir_analysis nadir_tracking)
 nadir_precompile(nadir_sim <nlohmann/json.hpp> <opencv2/core.hpp> <Eigen/Core>)
-# The projected-cell renderer's per-ray loops (square roots of sums of
-# squares, never negative) vectorise only without errno; the flag changes no
-# value. Not the precompiled header's flags, so that file goes without it.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/sim/terrain_raster.cpp PROPERTIES
+# The renderer's vectorised normalisations (square roots of sums of squares,
+# never negative) vectorise only without errno; the flag changes no value.
+# Not the precompiled header's flags, so that file goes without it.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/sim/soa_normalize.cpp PROPERTIES
   COMPILE_OPTIONS -fno-math-errno SKIP_PRECOMPILE_HEADERS ON)

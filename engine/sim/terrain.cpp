@@ -10,6 +10,7 @@
 #include "engine/sim/frames.h"
 #include "engine/sim/noise.h"
 #include "engine/sim/patch_root.h"
+#include "engine/sim/soa_normalize.h"
 
 namespace nadir::sim {
 namespace {
@@ -97,13 +98,8 @@ void Terrain::surfaces(SurfaceBatch& b) const {
     b.albedo[k] = surface_albedo(x_m, y_m);
   }
   // Pass 2: normalise (vectorised).
-  double* __restrict nx = b.nx.data(), * __restrict ny = b.ny.data(), * __restrict nz = b.nz.data();
-  for (size_t k = 0; k < n; ++k) {
-    const double inv_norm = 1.0 / std::sqrt(nx[k] * nx[k] + ny[k] * ny[k] + 1);
-    nx[k] = -nx[k] * inv_norm;
-    ny[k] = -ny[k] * inv_norm;
-    nz[k] = inv_norm;
-  }
+  double *nx = b.nx.data(), *ny = b.ny.data(), *nz = b.nz.data();
+  unit_normals_from_gradients(nx, ny, nz, int(n));
   // Pass 3: the few points near the grid's border, by normal()'s rules.
   for (size_t k = 0; k < n; ++k)
     if (b.border[k]) {

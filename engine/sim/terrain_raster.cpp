@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/common/vector_clones.h"
 #include "engine/sim/patch_root.h"
+#include "engine/sim/soa_normalize.h"
 
 namespace nadir::sim {
 namespace {
@@ -202,21 +202,6 @@ struct CellTest {
   }
 };
 
-// One row of unit rays: (a xs[c] + b) normalised, per column c. The sqrt
-// vectorises because this file is built without errno (engine/CMakeLists.txt).
-NADIR_VECTOR_CLONES
-void unit_rays_row(const double* __restrict xs, int cols, double ax, double ay, double az,
-                   double bx, double by, double bz, double* __restrict ox, double* __restrict oy,
-                   double* __restrict oz) {
-  for (int c = 0; c < cols; ++c) {
-    const double wx = ax * xs[c] + bx, wy = ay * xs[c] + by, wz = az * xs[c] + bz;
-    const double inv = 1.0 / std::sqrt(wx * wx + wy * wy + wz * wz);
-    ox[c] = wx * inv;
-    oy[c] = wy * inv;
-    oz[c] = wz * inv;
-  }
-}
-
 // floor / ceil of a value clamped to a few pixels around the image (no libm
 // call: without SSE4.1 std::floor is a function call per cell).
 int floor_px(double x, double lo, double hi) {
@@ -370,8 +355,8 @@ void RayBand::fill(const Pinhole& cam, const CameraPose& pose, int first_row, in
     const double y = (row0 + r - cam.cy_px) / cam.f_px;
     const double bx = m(0, 1) * y + m(0, 2), by = m(1, 1) * y + m(1, 2), bz = m(2, 1) * y + m(2, 2);
     const size_t base = size_t(r) * cols;
-    unit_rays_row(col_x.data(), cols, m(0, 0), m(1, 0), m(2, 0), bx, by, bz, dx.data() + base,
-                  dy.data() + base, dz.data() + base);
+    const double a[3] = {m(0, 0), m(1, 0), m(2, 0)}, b[3] = {bx, by, bz};
+    unit_rays(col_x.data(), cols, a, b, dx.data() + base, dy.data() + base, dz.data() + base);
   }
 }
 
