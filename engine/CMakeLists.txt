@@ -18,8 +18,9 @@ nadir_module(nadir_stereo  engine/stereo  nadir_cloud opencv_core opencv_imgproc
 nadir_module(nadir_sim     engine/sim     nadir_cloud nadir_stereo nlohmann_json::nlohmann_json apriltag::apriltag opencv_core opencv_imgproc Eigen3::Eigen)
 nadir_module(nadir_experiments engine/experiments nadir_sim nadir_analysis nadir_tracking)
 nadir_precompile(nadir_sim <nlohmann/json.hpp> <opencv2/core.hpp> <Eigen/Core>)
-# The renderer's vectorised normalisations (square roots of sums of squares,
-# never negative) vectorise only without errno; the flag changes no value.
+# The renderer's per-pixel loops (square roots of sums of squares, divisions
+# under conditions) vectorise only without errno and FP traps; neither flag
+# changes a value.
 # Not the precompiled header's flags, so that file goes without it.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/sim/soa_normalize.cpp PROPERTIES
-  COMPILE_OPTIONS -fno-math-errno SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/sim/vector_loops.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math" SKIP_PRECOMPILE_HEADERS ON)

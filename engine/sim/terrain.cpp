@@ -10,7 +10,7 @@
 #include "engine/sim/frames.h"
 #include "engine/sim/noise.h"
 #include "engine/sim/patch_root.h"
-#include "engine/sim/soa_normalize.h"
+#include "engine/sim/vector_loops.h"
 
 namespace nadir::sim {
 namespace {

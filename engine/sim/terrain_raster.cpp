@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "engine/sim/patch_root.h"
-#include "engine/sim/soa_normalize.h"
+#include "engine/sim/vector_loops.h"
 
 namespace nadir::sim {
 namespace {
@@ -366,25 +366,11 @@ void terrain_hits(const Terrain& terrain, const Pinhole& cam, const CameraPose& 
   const Eigen::Vector3d& o = rays.origin;
   const double min_h = terrain.min_height_m(), max_h = terrain.max_height_m();
   for (auto* v : {&s.t_lo, &s.t_hi, &s.inv_dx, &s.inv_dy}) v->resize(size_t(n));
-  for (int p = 0; p < n; ++p) {
-    // The part of the ray inside the height range, as Terrain::intersect.
-    const double dz = rays.dz[size_t(p)];
-    double ta = 0, tb = t_max;
-    if (dz < 0) {
-      if (o.z() > max_h) ta = (max_h - o.z()) / dz;
-      tb = std::min(tb, (min_h - o.z()) / dz);
-    } else if (o.z() > max_h) {
-      tb = -1;
-    } else if (dz > 0) {
-      tb = std::min(tb, (max_h - o.z()) / dz);
-    }
-    s.t_lo[size_t(p)] = ta;
-    s.t_hi[size_t(p)] = tb;
-    const double dx = rays.dx[size_t(p)], dy = rays.dy[size_t(p)];
-    s.inv_dx[size_t(p)] = std::abs(dx) < 1e-15 ? 0.0 : 1.0 / dx;
-    s.inv_dy[size_t(p)] = std::abs(dy) < 1e-15 ? 0.0 : 1.0 / dy;
-    t[p] = kInf;
-  }
+  height_range_intervals(rays.dz.data(), n, o.z(), min_h, max_h, t_max, s.t_lo.data(),
+                         s.t_hi.data());
+  safe_reciprocals(rays.dx.data(), n, s.inv_dx.data());
+  safe_reciprocals(rays.dy.data(), n, s.inv_dy.data());
+  std::fill(t, t + n, kInf);
   const Terrain::Grid g = terrain.grid();
   if (g.h && !raster_grid(terrain, cam, pose, rays, s, t)) {
     for (int p = 0; p < n; ++p) {
