@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <new>
+#include <vector>
 
 #include "engine/common/scratch_memory.h"
 
@@ -38,5 +39,9 @@ struct HugePageAllocator {
     return false;
   }
 };
+
+// A vector of a large array built afresh each time (its first touch is what costs).
+template <typename T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace nadir

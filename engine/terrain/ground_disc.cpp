@@ -70,7 +70,7 @@ CellPointIndex::CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid,
     if (const int c = cell_of(k); c >= 0) ++start_[std::size_t(c) + 1];
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   std::vector<int> next(start_.begin(), start_.end() - 1);
-  order_.reset(new int[std::size_t(start_.back())]);  // every entry written below
+  order_.reserve(std::size_t(start_.back()));  // every entry written below
   constexpr float kInf = std::numeric_limits<float>::infinity();
   box_.assign(grid.cells.size(), {kInf, kInf, -kInf, -kInf});
   boxed_.assign(grid.cells.size(), 1);

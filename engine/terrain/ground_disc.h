@@ -4,11 +4,11 @@
 
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <utility>
 #include <vector>
 
 #include "engine/cloud/point_cloud.h"
+#include "engine/common/scratch_memory.h"
 #include "engine/terrain/plane_grid.h"
 
 namespace nadir {
@@ -23,8 +23,8 @@ class CellPointIndex {
   CellPointIndex(const PointCloud& cloud, const PlaneGrid& grid,
                  const std::vector<std::uint8_t>* skip = nullptr);
   // Indices into cloud.points of the points that fell into cell `cell`.
-  const int* begin(int cell) const { return order_.get() + start_[std::size_t(cell)]; }
-  const int* end(int cell) const { return order_.get() + start_[std::size_t(cell) + 1]; }
+  const int* begin(int cell) const { return order_.data() + start_[std::size_t(cell)]; }
+  const int* end(int cell) const { return order_.data() + start_[std::size_t(cell) + 1]; }
 
   // Whether `grid` has the shape of the one the index was built on (then
   // columns_near may be asked about it).
@@ -41,8 +41,8 @@ class CellPointIndex {
  private:
   void index_rows(const PlaneGrid& grid);
 
-  std::vector<int> start_;        // cells + 1 offsets into order_
-  std::unique_ptr<int[]> order_;  // point indices, grouped by cell
+  std::vector<int> start_;   // cells + 1 offsets into order_
+  ScratchArray<int> order_;  // point indices, grouped by cell
   int rows_ = 0, cols_ = 0;
   // Per grid row, over its cells with points: the least and greatest y, and
   // the running greatest x_max_m from the left and least x_min_m from the

@@ -28,7 +28,7 @@ struct PixelCell {
 
 }  // namespace
 
-void LatticeLayer::build(std::vector<LatticePoint>& points, const std::array<double, 3>& ref,
+void LatticeLayer::build(HugeVector<LatticePoint>& points, const std::array<double, 3>& ref,
                          double points_per_bin) {
   rows_ = cols_ = 0;
   ref_ = ref;
@@ -130,7 +130,7 @@ void GroundLattice::build(const PointCloud& cloud, const PlaneGrid& grid,
     const CellPlane& c = grid.cells[std::size_t(cell)];
     return {c.x_min_m, c.y_min_m, c.x_max_m, c.y_max_m};
   };
-  const auto add_layer = [&](std::vector<LatticePoint>& points, const std::array<double, 4>& b) {
+  const auto add_layer = [&](HugeVector<LatticePoint>& points, const std::array<double, 4>& b) {
     if (layers_.size() <= std::size_t(used_)) layers_.resize(std::size_t(used_) + 1);
     if (boxes_.size() <= std::size_t(used_)) boxes_.resize(std::size_t(used_) + 1);
     layers_[std::size_t(used_)].build(points, ref_, points_per_bin);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/cloud/point_cloud.h"
+#include "engine/common/huge_page_allocator.h"
 #include "engine/terrain/plane_grid.h"
 
 namespace nadir {
@@ -37,7 +38,7 @@ class LatticeLayer {
   };
 
   // Bins `points` (reordered into the layer) about points_per_bin a bin.
-  void build(std::vector<LatticePoint>& points, const std::array<double, 3>& ref,
+  void build(HugeVector<LatticePoint>& points, const std::array<double, 3>& ref,
              double points_per_bin);
 
   std::pair<int, int> count_bounds(double x_m, double y_m, double radius_m) const;
@@ -65,10 +66,10 @@ class LatticeLayer {
   int rows_ = 0, cols_ = 0;
   double x0_ = 0, y0_ = 0, bin_m_ = 1, inv_bin_ = 1;
   std::array<double, 3> ref_{};
-  std::vector<int> start_;            // rows x cols + 1 offsets into points_
-  std::vector<LatticePoint> points_;  // grouped by bin, row by row
-  std::vector<int> pre_n_;            // per row, cols + 1 prefix counts
-  std::vector<Sums> pre_;             // per row, cols + 1 prefix sums
+  HugeVector<int> start_;            // rows x cols + 1 offsets into points_
+  HugeVector<LatticePoint> points_;  // grouped by bin, row by row
+  HugeVector<int> pre_n_;            // per row, cols + 1 prefix counts
+  HugeVector<Sums> pre_;             // per row, cols + 1 prefix sums
 };
 
 // The points fit_ground_disc would see through a CellPointIndex, in layers
@@ -118,9 +119,9 @@ class GroundLattice {
   std::vector<std::array<double, 4>> boxes_;  // per layer: x_min, y_min, x_max, y_max
   int used_ = 0;                              // layers of this build
   // Scratch of the build.
-  std::vector<LatticePoint> inside_;
-  std::vector<std::pair<int, LatticePoint>> outside_;  // (cell, point)
-  std::vector<LatticePoint> group_;
+  HugeVector<LatticePoint> inside_;
+  HugeVector<std::pair<int, LatticePoint>> outside_;  // (cell, point)
+  HugeVector<LatticePoint> group_;
 };
 
 template <typename Row>
