@@ -25,7 +25,7 @@ struct CloudPoint {
 
 // An image's bytes, in huge pages too: a 640x480 image is 225 fresh 4 KiB
 // pages, about 3 ms of faults here, against one 2 MiB page.
-using ImageBytes = std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>>;
+using ImageBytes = HugeVector<std::uint8_t>;
 
 // The reference (left) camera image, 8-bit RGB, row-major, 3 bytes a pixel.
 struct RgbImage {
@@ -38,7 +38,7 @@ struct RgbImage {
 
 // A cloud's points: 7 MB for a full 640x480 cloud, filled right after
 // allocation, so in huge pages.
-using CloudPoints = std::vector<CloudPoint, HugePageAllocator<CloudPoint>>;
+using CloudPoints = HugeVector<CloudPoint>;
 
 // Points are stored sparsely (holes = pixels without a point) in the order
 // they were produced or read, which keeps file round-trips exact. Every

@@ -17,10 +17,10 @@
 
 namespace nadir {
 
-// A point on the ground to keep away from (e.g. below a cable), camera
-// frame metres.
 struct SiteScratch;  // engine/terrain/site_scratch.h
 
+// A point on the ground to keep away from (e.g. below a cable), camera
+// frame metres.
 struct GroundPoint {
   double x_m = 0, y_m = 0;
   double height_m = 0;  // of what stands there above the ground (a cable's)

@@ -6,6 +6,7 @@
 //           benchmark runs itself in a child mode per load (read + parse),
 //           and nadir-cli (its timings_ms.load).
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -24,6 +25,7 @@
 #include "engine/cloud/cloud_file.h"
 #include "engine/cloud/ply_format.h"
 #include "engine/cloud/thesis_format.h"
+#include "engine/common/scratch_memory.h"
 #include "engine/common/stopwatch.h"
 #include "tests/support/synthetic_cloud.h"
 
@@ -184,6 +186,36 @@ void BM_LoadPlyBinaryFile(benchmark::State& state) {
   state.counters["file_MB"] = double(inputs().ply_binary.size()) / 1e6;
 }
 
+// --- First touch of fresh memory: why loads use huge pages. ----------------
+// 8 MiB (a cloud's points) mapped afresh and written once a 4 KiB page: the
+// baseline in 4 KiB pages, then as ScratchArray gets it (2 MiB pages).
+constexpr std::size_t kTouchBytes = std::size_t(8) << 20;
+
+void touch_pages(char* p) {
+  for (std::size_t k = 0; k < kTouchBytes; k += 4096) p[k] = 1;
+  benchmark::ClobberMemory();
+}
+
+void BM_FirstTouch4KiBPages(benchmark::State& state) {
+  for (auto _ : state) {
+    void* p =
+        mmap(nullptr, kTouchBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return state.SkipWithError("mmap failed");
+#ifdef MADV_NOHUGEPAGE
+    madvise(p, kTouchBytes, MADV_NOHUGEPAGE);
+#endif
+    touch_pages(static_cast<char*>(p));
+    munmap(p, kTouchBytes);
+  }
+}
+
+void BM_FirstTouchHugePages(benchmark::State& state) {
+  for (auto _ : state) {
+    ScratchArray<char> a;
+    touch_pages(a.reserve(kTouchBytes));
+  }
+}
+
 // --- Cold: one load in a fresh process. -------------------------------------
 constexpr int kColdRuns = 7;
 
@@ -273,6 +305,8 @@ BENCHMARK(BM_ParsePlyBinary)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_FormatThesis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadThesisFile)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_LoadPlyBinaryFile)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_FirstTouch4KiBPages)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_FirstTouchHugePages)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 
 }  // namespace
 
